@@ -50,7 +50,7 @@ pub fn hash01(a: u32, b: u32, c: u32) -> f32 {
 #[inline]
 fn floor_i(x: f32) -> i32 {
     let i = x as i32;
-    i - i32::from(x < i as f32)
+    i.saturating_sub(i32::from(x < i as f32))
 }
 
 /// The sample positions of a frame and their filter weights.

@@ -104,10 +104,13 @@ pub fn render(
     let refs: Vec<AtomicU32> = (0..diceables.len()).map(|_| AtomicU32::new(0)).collect();
     for (i, d) in diceables.iter().enumerate() {
         let [bx0, by0, bx1, by1] = d.bound;
-        let cx0 = (((bx0.floor() as i32 - rx - x0) / BUCKET) - 1).max(0);
-        let cx1 = (((bx1.ceil() as i32 + rx - x0) / BUCKET) + 1).min(bw - 1);
-        let cy0 = (((by0.floor() as i32 - ry - y0) / BUCKET) - 1).max(0);
-        let cy1 = (((by1.ceil() as i32 + ry - y0) / BUCKET) + 1).min(bh - 1);
+        // Bounds far outside the image (or NaN) are clamped to just past it,
+        // so that the integer bucket arithmetic cannot overflow.
+        let cell = |v: f32, lo: i32, hi: i32| v.clamp((lo - BUCKET) as f32, (hi + BUCKET) as f32);
+        let cx0 = ((cell(bx0, x0, x1).floor() as i32 - rx - x0) / BUCKET - 1).max(0);
+        let cx1 = ((cell(bx1, x0, x1).ceil() as i32 + rx - x0) / BUCKET + 1).min(bw - 1);
+        let cy0 = ((cell(by0, y0, y1).floor() as i32 - ry - y0) / BUCKET - 1).max(0);
+        let cy1 = ((cell(by1, y0, y1).ceil() as i32 + ry - y0) / BUCKET + 1).min(bh - 1);
         for by in cy0..=cy1 {
             for bx in cx0..=cx1 {
                 // The bucket's sample region: its pixels and the filter's reach.

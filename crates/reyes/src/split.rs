@@ -106,7 +106,7 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
     let side = p.prim.attrs.shading_rate.max(1e-4).sqrt();
     let nu = ((len_u / side).ceil() as usize).max(1);
     let nv = ((len_v / side).ceil() as usize).max(1);
-    if (nu * nv > MAX_GRID || nu > MAX_SIDE || nv > MAX_SIDE) && depth < MAX_DEPTH {
+    if (nu.saturating_mul(nv) > MAX_GRID || nu > MAX_SIDE || nv > MAX_SIDE) && depth < MAX_DEPTH {
         return Verdict::Split(nu >= nv);
     }
     let (nu, nv) = (nu.min(MAX_SIDE), nv.min(MAX_SIDE));

@@ -35,6 +35,8 @@
 //!
 //! Nothing here panics or produces NaN for finite input (and non-finite
 //! parameters are read as 0):
+//! - The torus's phimax − phimin is clamped to [−360, 360] degrees too
+//!   (and phimin taken modulo 360).
 //! - thetamax is clamped to [−360, 360] degrees; thetamax = 0 gives a curve
 //!   (dpdu = 0).
 //! - The sphere's zmin and zmax are clamped to [−|r|, |r|] (asin of a
@@ -107,6 +109,18 @@ fn fin(x: f32) -> f32 {
 
 fn fin3(p: Vec3) -> Vec3 {
     p.map(fin)
+}
+
+/// The torus's phimin and phimax (degrees) as radians: phimin within one
+/// turn of 0 and phimax within one turn of phimin (`-1e38 0` would
+/// otherwise wind round the tube without end).
+fn phi_range(phimin: f32, phimax: f32) -> (f32, f32) {
+    let (a, b) = (fin(phimin), fin(phimax));
+    let a0 = a % 360.0;
+    (
+        a0.to_radians(),
+        (a0 + fin(b - a).clamp(-360.0, 360.0)).to_radians(),
+    )
 }
 
 /// thetamax (degrees) as radians, clamped to one full turn either way.
@@ -248,7 +262,7 @@ impl Parametric for Quadric {
                 thetamax,
             } => {
                 let (rmaj, rmin) = (fin(rmajor), fin(rminor));
-                let (phimin, phimax) = (fin(phimin).to_radians(), fin(phimax).to_radians());
+                let (phimin, phimax) = phi_range(phimin, phimax);
                 let tm = sweep(thetamax);
                 let (st, ct) = (u * tm).sin_cos();
                 let dphi = phimax - phimin;
@@ -405,7 +419,7 @@ impl Quadric {
             } => {
                 tm = sweep(thetamax);
                 let (rmaj, rmin) = (fin(rmajor), fin(rminor));
-                let (a, b) = (fin(phimin).to_radians(), fin(phimax).to_radians());
+                let (a, b) = phi_range(phimin, phimax);
                 let (lo, hi) = (a.min(b), a.max(b));
                 if hi - lo >= 2.0 * PI {
                     grow(&mut rho, rmaj - rmin);

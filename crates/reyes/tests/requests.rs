@@ -1,0 +1,139 @@
+//! Every RIB request the renderer issue lists is understood: a scene using
+//! each of them once renders with no warning at all, while an unknown
+//! request and a bad parameter list each give a warning with file and line
+//! and the render goes on.
+
+use reyes::{render_source, Config};
+use ribtools_diag::SourceMap;
+use std::path::{Path, PathBuf};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("reyes-requests")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create the test folder");
+    dir
+}
+
+/// Renders `rib` and returns the frames' micropolygon counts and every
+/// warning and message, rendered as text.
+fn render(dir: &Path, rib: &str) -> (Vec<u64>, Vec<String>) {
+    let config = Config {
+        threads: 1,
+        output: Some(dir.join("out.tif")),
+        ..Config::default()
+    };
+    let mut map = SourceMap::new();
+    let report = render_source(&mut map, "scene.rib", rib, dir, &config).expect("renders");
+    let mut all: Vec<String> = report.warnings.iter().map(|w| map.render(w)).collect();
+    all.extend(report.messages.iter().cloned());
+    (report.frames.iter().map(|f| f.micropolygons).collect(), all)
+}
+
+const EVERY_REQUEST: &str = r#"##RenderMan RIB
+version 3.04
+Declare "Ks" "uniform float"
+Option "searchpath" "shader" "@"
+Option "searchpath" "texture" ["&"]
+FrameBegin 1
+Format 16 12 1
+FrameAspectRatio 1.3333
+ScreenWindow -1.3333 1.3333 -1 1
+CropWindow 0 1 0 1
+Projection "perspective" "fov" 45
+Clipping 0.1 1000
+PixelSamples 2 2
+PixelFilter "gaussian" 2 2
+Exposure 1 1
+Quantize "rgba" 255 0 255 0.5
+Display "out.tif" "file" "rgba"
+Imager "background" "bgcolor" [0.1 0.1 0.1]
+Identity
+Translate 0 0 6
+WorldBegin
+  Attribute "identifier" "name" ["all"]
+  LightSource "ambientlight" 1 "intensity" 0.1
+  LightSource "distantlight" "key" "from" [0 0 -1] "to" [0 0 0]
+  AreaLightSource "pointlight" 3 "from" [1 1 -3]
+  Illuminate 3 0
+  Illuminate "key" 1
+  ShadingRate 4
+  ShadingInterpolation "smooth"
+  Sides 2
+  Orientation "lh"
+  ReverseOrientation
+  Color [1 0.5 0.25]
+  Opacity [1 1 1]
+  Atmosphere "fog" "distance" 100
+  Detail [-1 1 -1 1 -1 1]
+  DetailRange [0 0 1e30 1e30]
+  GeometricApproximation "flatness" 0.5
+  TextureCoordinates 0 0 1 0 0 1 1 1
+  Basis "bezier" 3 "bezier" 3
+  CoordinateSystem "mine"
+  ObjectBegin 7
+    Sphere 0.3 -0.3 0.3 360
+  ObjectEnd
+  AttributeBegin
+    TransformBegin
+      Transform [1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1]
+      ConcatTransform [1 0 0 0 0 1 0 0 0 0 1 0 -1 0 0 1]
+      Rotate 10 0 1 0
+      Scale 1 1 1
+      Perspective 0.0001
+      Surface "plastic" "Ks" 1
+      Displacement "bumpy" "Km" 0
+      ObjectInstance 7
+    TransformEnd
+    CoordSysTransform "mine"
+    MotionBegin [0 1]
+      Translate 0 0 0
+      Translate 0 1 0
+    MotionEnd
+    Bound [-1 1 -1 1 -1 1]
+    SolidBegin "union"
+      Sphere 0.5 -0.5 0.5 360
+      Cylinder 0.2 -0.5 0.5 300
+    SolidEnd
+    Cone 0.5 0.3 360
+    Disk 0.1 0.3 360
+    Paraboloid 0.3 0 0.4 360
+    Hyperboloid [0.2 0 -0.2] [0.3 0.1 0.2] 360
+    Torus 0.4 0.1 0 360 360
+    Polygon "P" [-2 -1 1  -1 -1 1  -1 0 1]
+    GeneralPolygon [4 3] "P" [0 0 1 1 0 1 1 1 1 0 1 1 .2 .2 1 .6 .2 1 .2 .6 1]
+    PointsPolygons [3] [0 1 2] "P" [0 0 1 1 0 1 0 1 1] "Cs" [1 0 0 0 1 0 0 0 1]
+    PointsGeneralPolygons [1] [3] [0 1 2] "P" [0 0 1 -1 0 1 0 -1 1]
+    Patch "bilinear" "P" [0 0 1 1 0 1 0 1 1 1 1 1]
+    PatchMesh "bilinear" 2 "nonperiodic" 2 "nonperiodic" "P" [0 0 1 1 0 1 0 1 1 1 1 1]
+    NuPatch 2 2 [0 0 1 1] 0 1 2 2 [0 0 1 1] 0 1 "Pw" [0 0 1 1 1 0 1 1 0 1 1 1 1 1 1 1]
+  AttributeEnd
+WorldEnd
+FrameEnd
+"#;
+
+#[test]
+fn every_listed_request_renders_without_a_warning() {
+    let dir = scratch("every");
+    let (frames, messages) = render(&dir, EVERY_REQUEST);
+    assert!(messages.is_empty(), "{}", messages.join("\n"));
+    assert_eq!(frames.len(), 1);
+    assert!(frames[0] > 0, "something was drawn");
+}
+
+#[test]
+fn unknown_requests_and_bad_parameters_warn_and_the_render_goes_on() {
+    let dir = scratch("warn");
+    let rib = "Format 8 8 1\nWorldBegin\nFrobnicate 1 2 \"x\"\n\
+               Surface \"matte\" \"Kd\"\n\
+               Sphere 1 -1 1 360\nWorldEnd\n";
+    let (frames, messages) = render(&dir, rib);
+    assert!(frames[0] > 0, "the sphere is still drawn");
+    let all = messages.join("\n");
+    assert!(
+        all.contains("scene.rib:3:") && all.contains("Frobnicate"),
+        "{all}"
+    );
+    assert!(all.contains("scene.rib:4:"), "{all}");
+}
