@@ -403,6 +403,7 @@ impl<'l> State<'l> {
             }
             "Imager" => self.options.imager = self.shader(&r),
             "LightSource" | "AreaLightSource" => {
+                let r = self.swapped_light_handle(r);
                 let handle = handle(r.args.get(1));
                 if let Some(inst) = self.shader(&r) {
                     let mut list = (*self.attrs.lights).clone();
@@ -583,6 +584,31 @@ impl<'l> State<'l> {
     }
 
     /// A shader instance from `Surface "name" params…` (None: not found, warned).
+    /// `LightSource "handle" "shadername" ...` (name and handle swapped,
+    /// as some exporters wrote it): when the first argument names no shader
+    /// and the second, a string, does, the two are swapped with a warning.
+    fn swapped_light_handle(&mut self, mut r: Request) -> Request {
+        let (Some(first), Some(second)) = (
+            r.args.first().and_then(|a| a.as_str()).map(str::to_string),
+            r.args.get(1).and_then(|a| a.as_str()).map(str::to_string),
+        ) else {
+            return r;
+        };
+        let path = &self.options.shader_path;
+        if self.library.probe(&first, path).is_none() && self.library.probe(&second, path).is_some() {
+            self.warn(
+                r.span,
+                format!(
+                    "{}: no shader `{first}`, but the handle `{second}` names one; \
+                     taking `{second}` as the shader and `{first}` as the handle",
+                    r.name
+                ),
+            );
+            r.args.swap(0, 1);
+        }
+        r
+    }
+
     fn shader(&mut self, r: &Request) -> Option<Arc<ShaderInstance>> {
         let name = self.arg_str(r, 0)?;
         let (shader, _) = self.library.get(&name, &self.options.shader_path)?;

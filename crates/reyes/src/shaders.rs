@@ -7,7 +7,7 @@
 
 use ribtools_diag::SourceMap;
 use shadevm::Shader;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
@@ -60,6 +60,8 @@ pub struct Library {
     pub default_path: Vec<PathBuf>,
     env_path: Vec<PathBuf>,
     cache: Mutex<Cache>,
+    /// Names (with their search path) already reported as not found.
+    warned: Mutex<HashSet<(String, Vec<String>)>>,
     /// Messages (warnings and compile errors, rendered) for the caller.
     pub messages: Mutex<Vec<String>>,
 }
@@ -73,6 +75,7 @@ impl Library {
             default_path,
             env_path,
             cache: Mutex::new(HashMap::new()),
+            warned: Mutex::new(HashSet::new()),
             messages: Mutex::new(Vec::new()),
         }
     }
@@ -84,15 +87,23 @@ impl Library {
     }
 
     /// The shader `name`, looked up along `search` (already resolved folders).
+    /// Warns (once per name and path) when it is not found.
     pub fn get(&self, name: &str, search: &[String]) -> Option<(Arc<Shader>, Origin)> {
+        let found = self.probe(name, search);
+        let key = (name.to_string(), search.to_vec());
+        if found.is_none() && self.warned.lock().is_ok_and(|mut w| w.insert(key)) {
+            self.note(format!("warning: shader `{name}` not found (searched {}, $RIBTOOLS_SHADERS and the built-in shaders)", if search.is_empty() { "nothing".to_string() } else { search.join(":") }));
+        }
+        found
+    }
+
+    /// Like [`Library::get`] but silent when the shader is not found.
+    pub fn probe(&self, name: &str, search: &[String]) -> Option<(Arc<Shader>, Origin)> {
         let key = (name.to_string(), search.to_vec());
         if let Some(hit) = self.cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
             return hit;
         }
         let found = self.find(name, search);
-        if found.is_none() {
-            self.note(format!("warning: shader `{name}` not found (searched {}, $RIBTOOLS_SHADERS and the built-in shaders)", if search.is_empty() { "nothing".to_string() } else { search.join(":") }));
-        }
         if let Ok(mut c) = self.cache.lock() {
             c.insert(key, found.clone());
         }

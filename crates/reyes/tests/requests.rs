@@ -137,3 +137,21 @@ fn unknown_requests_and_bad_parameters_warn_and_the_render_goes_on() {
     );
     assert!(all.contains("scene.rib:4:"), "{all}");
 }
+
+#[test]
+fn a_light_with_name_and_handle_swapped_is_taken_as_meant() {
+    let dir = scratch("swapped");
+    let rib = "Format 8 8 1\nProjection \"orthographic\"\nWorldBegin\n\
+               LightSource \"Key\" \"distantlight\" \"intensity\" 1\n\
+               Surface \"matte\"\nPolygon \"P\" [-2 -2 1  2 -2 1  2 2 1  -2 2 1]\n\
+               Illuminate \"Key\" 0\nWorldEnd\n";
+    let (frames, messages) = render(&dir, rib);
+    assert!(frames[0] > 0);
+    let all = messages.join("\n");
+    assert!(
+        all.contains("scene.rib:4:") && all.contains("taking `distantlight` as the shader"),
+        "{all}"
+    );
+    // The handle is usable afterwards, and no "not found" warning is left.
+    assert!(!all.contains("not found") && !all.contains("no light"), "{all}");
+}
