@@ -595,7 +595,8 @@ impl<'l> State<'l> {
             return r;
         };
         let path = &self.options.shader_path;
-        if self.library.probe(&first, path).is_none() && self.library.probe(&second, path).is_some() {
+        if self.library.probe(&first, path).is_none() && self.library.probe(&second, path).is_some()
+        {
             self.warn(
                 r.span,
                 format!(

@@ -153,5 +153,8 @@ fn a_light_with_name_and_handle_swapped_is_taken_as_meant() {
         "{all}"
     );
     // The handle is usable afterwards, and no "not found" warning is left.
-    assert!(!all.contains("not found") && !all.contains("no light"), "{all}");
+    assert!(
+        !all.contains("not found") && !all.contains("no light"),
+        "{all}"
+    );
 }
