@@ -10,6 +10,7 @@
 //! | `grid: W H` | grid size (default 1 1), the `rrasm run` unit square |
 //! | `param: NAME VALUE...` | a parameter value (numbers, or one quoted string) |
 //! | `light: FILE [NAME=V,V,V ...]` | a light shader (path relative to the test file) |
+//! | `before: FILE [NAME=V,V,V ...]` | a shader run on the grid before the test's own (message passing) |
 //! | `expect: SYMBOL = V...` | values: one value for every point, or one per point in order |
 //! | `expect: SYMBOL[I] = V...` | the value at point I |
 //! | `expect-string: SYMBOL = TEXT` | a string's value |
@@ -205,18 +206,23 @@ fn execute(
     let dir = path.parent().unwrap_or(Path::new("."));
     let name = path.file_stem().and_then(|s| s.to_str()).unwrap_or("test");
     let inst = instance(name, program, &spec.params)?;
-    let mut lights = Vec::new();
-    for (file, params) in &spec.lights {
-        let lpath = dir.join(file);
-        let text = std::fs::read_to_string(&lpath)
-            .map_err(|e| format!("light {}: {e}", lpath.display()))?;
-        let lp = load_program(&lpath, &text)?;
-        let lname = lpath
-            .file_stem()
-            .and_then(|s| s.to_str())
-            .unwrap_or("light");
-        lights.push(Arc::new(instance(lname, lp, params)?));
-    }
+    let load = |list: &[(String, Vec<(String, Value)>)]| -> Result<Vec<_>, String> {
+        let mut out = Vec::new();
+        for (file, params) in list {
+            let lpath = dir.join(file);
+            let text =
+                std::fs::read_to_string(&lpath).map_err(|e| format!("{}: {e}", lpath.display()))?;
+            let lp = load_program(&lpath, &text)?;
+            let lname = lpath
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("shader");
+            out.push(Arc::new(instance(lname, lp, params)?));
+        }
+        Ok(out)
+    };
+    let lights = load(&spec.lights)?;
+    let before = load(&spec.before)?;
     let mut grid = Grid::unit_square(spec.grid.0, spec.grid.1).map_err(|e| e.to_string())?;
     grid.reversed = true;
     let printed = Mutex::new(String::new());
@@ -227,7 +233,19 @@ fn execute(
         object_to_current: ribtools_math::Mat4::IDENTITY,
     };
     machine.set_step_limit(spec.step_limit.unwrap_or(10_000_000));
-    let result = machine.shade(&inst, &mut grid, &env);
+    for (k, b) in before.iter().enumerate() {
+        let r = if k == 0 {
+            machine.shade(b, &mut grid, &env)
+        } else {
+            machine.shade_next(b, &mut grid, &env)
+        };
+        r.map_err(|e| format!("shader run before: {e}"))?;
+    }
+    let result = if before.is_empty() {
+        machine.shade(&inst, &mut grid, &env)
+    } else {
+        machine.shade_next(&inst, &mut grid, &env)
+    };
     match (&spec.runtime_error, result) {
         (Some(want), Err(e)) => {
             return if e.to_string().contains(want.as_str()) {

@@ -25,6 +25,8 @@ pub struct Spec {
     pub grid: (usize, usize),
     pub params: Vec<(String, Value)>,
     pub lights: Vec<(String, Vec<(String, Value)>)>,
+    /// Shaders run on the grid before the test's own (message passing).
+    pub before: Vec<(String, Vec<(String, Value)>)>,
     pub expects: Vec<Expect>,
     pub strings: Vec<(String, String)>,
     pub printed: Vec<String>,
@@ -62,6 +64,7 @@ pub fn parse_spec(text: &str) -> Result<Spec, String> {
         grid: (1, 1),
         params: Vec::new(),
         lights: Vec::new(),
+        before: Vec::new(),
         expects: Vec::new(),
         strings: Vec::new(),
         printed: Vec::new(),
@@ -81,9 +84,9 @@ pub fn parse_spec(text: &str) -> Result<Spec, String> {
         let Some((key, arg)) = rest.trim().split_once(':') else {
             continue;
         };
-        let arg = arg.trim();
+        let (key, arg) = (key.trim(), arg.trim());
         let err = |m: String| format!("line {}: {m}", lineno + 1);
-        match key.trim() {
+        match key {
             "test" => {
                 spec.kind = match arg {
                     "run" => TestKind::Run,
@@ -110,11 +113,11 @@ pub fn parse_spec(text: &str) -> Result<Spec, String> {
                 spec.params
                     .push((name.to_string(), value(v, ' ').map_err(err)?));
             }
-            "light" => {
+            "light" | "before" => {
                 let mut words = arg.split_whitespace();
                 let file = words
                     .next()
-                    .ok_or_else(|| err("light: FILE".into()))?
+                    .ok_or_else(|| err(format!("{key}: FILE")))?
                     .to_string();
                 let mut params = Vec::new();
                 for w in words {
@@ -123,7 +126,11 @@ pub fn parse_spec(text: &str) -> Result<Spec, String> {
                         .ok_or_else(|| err(format!("bad light parameter `{w}`")))?;
                     params.push((n.to_string(), value(v, ',').map_err(err)?));
                 }
-                spec.lights.push((file, params));
+                if key == "light" {
+                    spec.lights.push((file, params));
+                } else {
+                    spec.before.push((file, params));
+                }
             }
             "expect" => {
                 let (lhs, rhs) = arg

@@ -15,6 +15,7 @@ fn collect(dir: &Path, out: &mut Vec<PathBuf>) {
         } else if p.extension().is_some_and(|e| e == "rrasm" || e == "sl")
             && !p.to_string_lossy().contains("/lights/")
             && !p.to_string_lossy().contains("/include/")
+            && !p.to_string_lossy().contains("/stages/")
         {
             out.push(p);
         }

@@ -48,8 +48,16 @@ pub fn shade(
         lights: &attrs.lights,
         object_to_current: prim.object_to_camera,
     };
+    // The first shader starts the grid; the later ones see the earlier ones
+    // through message passing (`displacement()` in the surface, ...).
+    let mut first = true;
     let mut run = |inst: &ShaderInstance, grid: &mut Grid| {
-        if let Err(e) = state.machine.shade(inst, grid, &env) {
+        let result = if std::mem::take(&mut first) {
+            state.machine.shade(inst, grid, &env)
+        } else {
+            state.machine.shade_next(inst, grid, &env)
+        };
+        if let Err(e) = result {
             let msg = format!("shader `{}`: {e}", inst.shader().name());
             if !state.errors.contains(&msg) {
                 state.errors.push(msg);

@@ -603,6 +603,64 @@ WorldEnd
     }
 }
 
+/// Message passing through a grid's shaders: the displacement shader
+/// leaves `amount = s` (moving nothing), the surface reads it with
+/// `displacement("amount", a)` and shows it as grey, and the atmosphere
+/// reads the surface's `tint` with `surface("tint", c)` and multiplies it
+/// in. On the bilinear patch s = X/64, so pixel (X, Y) is (X + 0.5)/64
+/// times the tint (linear in s, so Gouraud shading keeps it exact).
+#[test]
+fn shaders_of_a_grid_pass_messages() {
+    let dir = scratch("messages");
+    write(
+        &dir,
+        "leave.sl",
+        "displacement leave(output varying float amount = 0) { amount = s; }\n",
+    );
+    write(
+        &dir,
+        "show.sl",
+        "surface show(output uniform color tint = color(1, 0.5, 0.25)) {\n\
+         float a = -1;\n\
+         if (displacement(\"amount\", a) == 0) a = -1;\n\
+         Oi = 1; Ci = a;\n}\n",
+    );
+    write(
+        &dir,
+        "tinted.sl",
+        "volume tinted() { color c = 0; if (surface(\"tint\", c) != 0) Ci *= c; }\n",
+    );
+    let rib = r#"Format 64 8 1
+Projection "orthographic"
+ScreenWindow -1 1 -0.125 0.125
+PixelSamples 2 2
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+WorldBegin
+Translate 0 0 2
+Displacement "leave"
+Surface "show"
+Atmosphere "tinted"
+Patch "bilinear" "P" [-1 0.125 0  1 0.125 0  -1 -0.125 0  1 -0.125 0]
+WorldEnd
+"#;
+    let img = render_one(&dir, rib, "messages.exr");
+    let mut bad = Mismatches::default();
+    let tint = [1.0, 0.5, 0.25];
+    for py in 0..8 {
+        for px in 1..63 {
+            let s = (px as f64 + 0.5) / 64.0;
+            let p = pixel(&img, px, py);
+            for c in 0..3 {
+                // 2×2 jittered samples average s over points up to a
+                // quarter pixel (1/256 in s) from the pixel's centre.
+                bad.check("rgb", px, py, p[c], s * tint[c], 1.0 / 256.0 + 1e-4);
+            }
+        }
+    }
+    bad.assert_none("message passing");
+}
+
 // ---------------------------------------------------------------------------
 // 4. Texture maps
 

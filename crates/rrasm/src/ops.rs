@@ -412,13 +412,13 @@ opcodes! {
     Rendererinfo "rendererinfo" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m", "sxa": "=s x =[s"] NONE,
         "a = 1 and c = the renderer fact named b (`renderer`, `version`, `versionstring`).";
     Surface "surface" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m"] NONE,
-        "Message passing: a = 1 and c = the surface shader's parameter b. This VM does not pass messages between shaders: a = 0 and c is unchanged.";
+        "Message passing: a = 1 and c = parameter b of the surface shader run before this one on the same grid (from an atmosphere shader), as that shader left it; a = 0 and c unchanged when there is none, b is unknown or the types differ.";
     Displacement "displacement" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m"] NONE,
-        "As `surface`, for the displacement shader (a = 0 in this VM).";
+        "As `surface`, for the displacement shader (from the surface or atmosphere shader).";
     Lightsource "lightsource" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m"] NOT_IN_LIGHT,
         "Inside `illuminance`: as `surface`, for the current light's parameters.";
     Atmosphere "atmosphere" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m"] NONE,
-        "As `surface`, for the atmosphere shader (a = 0 in this VM).";
+        "As `surface`, for the atmosphere shader (a = 0 in practice: it runs last).";
     Incident "incident" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m"] NONE,
         "As `surface`, for the incident volume shader (a = 0 in this VM).";
     Opposite "opposite" Dst ["sxs": "=s x =s", "sxv": "=s x =v", "sxx": "=s x =x", "sxm": "=s x =m"] NONE,

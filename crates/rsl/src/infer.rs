@@ -223,6 +223,24 @@ impl State<'_> {
         if op == Opcode::Format {
             varying_in = false;
         }
+        // Message passing writes another shader's value, which may vary
+        // over the grid: its variable is varying unless declared uniform
+        // (or a string), which then takes the first point's value.
+        let message = matches!(
+            op,
+            Opcode::Surface
+                | Opcode::Displacement
+                | Opcode::Atmosphere
+                | Opcode::Lightsource
+                | Opcode::Incident
+                | Opcode::Opposite
+        );
+        if let (true, Some(&out)) = (message, args.last()) {
+            let var = self.unit.var(out);
+            if var.fixed != Some(false) && var.ty.base.class() != Class::X {
+                self.mark(out, span, false);
+            }
+        }
         for (i, a) in args.iter().enumerate() {
             let Some(r) = roles[i] else { continue };
             if !r.is_write() {

@@ -789,11 +789,15 @@ impl<'a> Parser<'a> {
                     span: span.to(end),
                 })
             }
+            // `surface(...)` and `displacement(...)` are the message-passing
+            // functions where an expression is expected.
             Kind::Ident(name)
                 if !is_keyword(name)
                     || name == "texture"
                     || name == "environment"
-                    || name == "shadow" =>
+                    || name == "shadow"
+                    || (matches!(name.as_str(), "surface" | "displacement")
+                        && self.peek_at(1).is_punct(Punct::LParen)) =>
             {
                 let name = name.clone();
                 self.bump();

@@ -50,13 +50,25 @@ pub(crate) struct LightSlot {
     pub cached_for: Option<u32>,
 }
 
+/// One shader run on the current grid, kept for message passing
+/// (`displacement()`, `surface()`, `atmosphere()` in the shaders after it).
+#[derive(Default)]
+pub(crate) struct Stage {
+    pub ctx: Context,
+    pub shader: Option<Arc<crate::Shader>>,
+}
+
 /// Reusable shading storage for one thread. Create one per thread and call
-/// [`Machine::shade`] for every grid.
+/// [`Machine::shade`] for every grid (then [`Machine::shade_next`] for the
+/// grid's further shaders).
 pub struct Machine {
-    main: Context,
+    /// The shaders run on the current grid, in order; the last is the one
+    /// [`Machine::read`] reads.
+    stages: Vec<Stage>,
+    /// How many of `stages` belong to the current grid.
+    used: usize,
     lights: Vec<LightSlot>,
     step_limit: u64,
-    last_shader: Option<Arc<crate::Shader>>,
 }
 
 impl Default for Machine {
@@ -68,10 +80,10 @@ impl Default for Machine {
 impl Machine {
     pub fn new() -> Machine {
         Machine {
-            main: Context::default(),
+            stages: Vec::new(),
+            used: 0,
             lights: Vec::new(),
             step_limit: u64::MAX,
-            last_shader: None,
         }
     }
 
@@ -90,6 +102,21 @@ impl Machine {
         grid: &mut Grid,
         env: &ShadeEnv,
     ) -> Result<(), RuntimeError> {
+        self.used = 0;
+        self.execute(instance, grid, env, true)
+    }
+
+    /// Runs `instance` on the same grid after the shaders run on it since
+    /// the last [`Machine::shade`] (a grid's displacement, then surface, then
+    /// atmosphere shader). Message passing reads those earlier shaders'
+    /// parameters as they left them: `displacement("name", v)` in the
+    /// surface, `surface("name", v)` in the atmosphere, and so on.
+    pub fn shade_next(
+        &mut self,
+        instance: &ShaderInstance,
+        grid: &mut Grid,
+        env: &ShadeEnv,
+    ) -> Result<(), RuntimeError> {
         self.execute(instance, grid, env, true)
     }
 
@@ -103,6 +130,7 @@ impl Machine {
         grid: &mut Grid,
         env: &ShadeEnv,
     ) -> Result<Vec<Value>, RuntimeError> {
+        self.used = 0;
         self.execute(instance, grid, env, false)?;
         let shader = instance.shader();
         Ok(shader
@@ -156,8 +184,18 @@ impl Machine {
             stride,
         };
         let n_lights = env.lights.len();
+        let k = self.used;
+        if self.stages.len() <= k {
+            self.stages.resize_with(k + 1, Stage::default);
+        }
+        let (prior, rest) = self.stages.split_at_mut(k);
+        let stage = &mut rest[0];
+        // The stage's storage is about to be overwritten: it no longer holds
+        // a finished run until this one ends.
+        stage.shader = None;
         let result = bind::run_shader(bind::Run {
-            ctx: &mut self.main,
+            ctx: &mut stage.ctx,
+            prior,
             instance,
             env,
             sources,
@@ -170,15 +208,22 @@ impl Machine {
             step_limit: self.step_limit,
             run_main,
         });
-        self.last_shader = Some(shader);
+        stage.shader = Some(shader);
+        self.used = k + 1;
         result
+    }
+
+    /// The last shader run and its storage.
+    fn last(&self) -> Option<(&Arc<crate::Shader>, &Context)> {
+        let stage = self.stages.get(self.used.checked_sub(1)?)?;
+        Some((stage.shader.as_ref()?, &stage.ctx))
     }
 
     /// Reads a symbol or register (`$v0`) of the last shaded program at point
     /// `i`: its float components (all elements of an array), or `None` if
     /// the name is unknown. Strings are read with [`Machine::read_string`].
     pub fn read(&self, name: &str, i: usize) -> Option<Vec<f32>> {
-        let shader = self.last_shader.as_ref()?;
+        let (shader, main) = self.last()?;
         let Opd::V(l) = shader.lookup(name)? else {
             return None;
         };
@@ -187,8 +232,8 @@ impl Machine {
             for c in 0..l.comps as usize {
                 let idx = l.component(e, c);
                 let v = match l.base {
-                    FRAME_U => self.main.uniform.get(idx).copied(),
-                    FRAME_V => self.main.varying.get(idx * self.main.stride + i).copied(),
+                    FRAME_U => main.uniform.get(idx).copied(),
+                    FRAME_V => main.varying.get(idx * main.stride + i).copied(),
                     crate::layout::CONST => shader.consts.floats.get(idx).copied(),
                     _ => None,
                 };
@@ -200,14 +245,14 @@ impl Machine {
 
     /// Reads a string symbol or register of the last shaded program.
     pub fn read_string(&self, name: &str) -> Option<Vec<String>> {
-        let shader = self.last_shader.as_ref()?;
+        let (shader, main) = self.last()?;
         let Opd::S(s) = shader.lookup(name)? else {
             return None;
         };
         let table = if s.konst {
             &shader.consts.strings
         } else {
-            &self.main.strings
+            &main.strings
         };
         Some(
             (0..s.elems as usize)
@@ -218,7 +263,7 @@ impl Machine {
 
     /// The class of a symbol or register of the last shaded program.
     pub fn class_of(&self, name: &str) -> Option<Class> {
-        let shader = self.last_shader.as_ref()?;
+        let (shader, _) = self.last()?;
         let p = shader.program();
         if let Some(id) = p.find_symbol(name) {
             return Some(p.symbol(id).class());

@@ -7,7 +7,7 @@
 use super::{Base, Exec, GlobalSource};
 use crate::grid::PrimVar;
 use crate::layout::{Loc, Opd, StrLoc, CONST, FRAME_U, FRAME_V, GLOBAL0, NBASES};
-use crate::machine::{Context, LightSlot, ShadeEnv};
+use crate::machine::{Context, LightSlot, ShadeEnv, Stage};
 use crate::simd::{stride, F};
 use crate::{RuntimeError, ShaderInstance, Value};
 use rrasm::Global;
@@ -27,6 +27,8 @@ pub(crate) struct GridInfo<'a> {
 
 pub(crate) struct Run<'a, 'b> {
     pub ctx: &'b mut Context,
+    /// The shaders already run on this grid (for message passing).
+    pub prior: &'b [Stage],
     pub instance: &'b ShaderInstance,
     pub env: &'b ShadeEnv<'a>,
     pub sources: [GlobalSource; Global::ALL.len()],
@@ -47,6 +49,7 @@ pub(crate) struct Run<'a, 'b> {
 pub(crate) fn run_shader(run: Run) -> Result<(), RuntimeError> {
     let Run {
         ctx,
+        prior,
         instance,
         env,
         sources,
@@ -173,6 +176,7 @@ pub(crate) fn run_shader(run: Run) -> Result<(), RuntimeError> {
         reversed: grid.reversed,
         seed: grid.seed,
         lights,
+        prior,
         lit,
         surface_normal,
         current_light: None,

@@ -151,6 +151,7 @@ impl Exec<'_> {
         let instance = &env.lights[k];
         let result = run_shader(Run {
             ctx: &mut slot.ctx,
+            prior: &[],
             instance,
             env,
             sources,

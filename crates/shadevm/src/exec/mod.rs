@@ -10,7 +10,7 @@ pub(crate) mod masks;
 
 use crate::code::{Cmp, Inst};
 use crate::layout::{Loc, StrLoc, NBASES};
-use crate::machine::{LightSlot, ShadeEnv};
+use crate::machine::{LightSlot, ShadeEnv, Stage};
 use crate::shader::Shader;
 use crate::simd::{self, F};
 use crate::{RuntimeError, ShaderInstance};
@@ -86,6 +86,8 @@ pub(crate) struct Exec<'a> {
     pub seed: u32,
     /// Surface shaders: the scene's lights and their cached results.
     pub lights: Option<&'a mut [LightSlot]>,
+    /// The shaders run on this grid before this one (message passing).
+    pub prior: &'a [Stage],
     /// Light shaders: the lanes an `illuminate` or `solar` block reached.
     pub lit: Option<&'a mut Vec<F>>,
     /// Light shaders: the caller's surface N, for `solar()` without an axis.

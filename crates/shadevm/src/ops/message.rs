@@ -5,15 +5,18 @@
 //! Each writes 1 to its result and the value to its output variable when the
 //! name is known and the types agree, and 0 otherwise (leaving the variable
 //! unchanged). `lightsource` reads the current light's parameters inside
-//! `illuminance`. The VM does not see the displacement, atmosphere or
-//! interior/exterior shaders of a surface, so `displacement`, `atmosphere`,
-//! `incident` and `opposite` always give 0; `surface` from a light gives 0 too.
+//! `illuminance`; `displacement`, `surface` and `atmosphere` read the
+//! parameters of the shaders run before this one on the same grid
+//! ([`crate::Machine::shade_next`]), as they left them. A shader not yet run
+//! (the surface, seen from the displacement or from a light) gives 0, and so
+//! do `incident` and `opposite` (no interior or exterior volumes).
 
 use crate::code::Kernel;
 use crate::exec::Exec;
 use crate::layout::{Loc, Opd, FRAME_U, FRAME_V};
-use crate::Value;
-use rrasm::{Class, Opcode};
+use crate::machine::Context;
+use crate::{Shader, Value};
+use rrasm::{Class, Opcode, ShaderType};
 
 /// The renderer's name and version, for `rendererinfo`.
 pub const RENDERER: &str = "ribtools-rs";
@@ -62,6 +65,9 @@ pub(crate) fn decode(op: Opcode, suffix: &str, o: &[Opd]) -> Kernel {
                         renderer_info(&key).is_some_and(|v| store_found(ex, out, &v))
                     }
                     Opcode::Lightsource => light_param(ex, &key, out),
+                    Opcode::Displacement => stage_param(ex, ShaderType::Displacement, &key, out),
+                    Opcode::Surface => stage_param(ex, ShaderType::Surface, &key, out),
+                    Opcode::Atmosphere => stage_param(ex, ShaderType::Volume, &key, out),
                     _ => false,
                 };
                 write_flag(ex, d, ok);
@@ -128,64 +134,99 @@ fn light_param(ex: &mut Exec, name: &str, out: Opd) -> bool {
         return false;
     };
     let inst = ex.env.lights[k].clone();
-    let shader = inst.shader();
-    let Some((_, param)) = shader.param(name) else {
-        return false;
-    };
     let Some(slots) = ex.lights.as_deref() else {
         return false;
     };
-    let slot = &slots[k];
+    let found = gather(inst.shader(), &slots[k].ctx, name, out, ex.n);
+    found.is_some_and(|v| put(ex, out, v))
+}
+
+/// `displacement(name, out)`, `surface(name, out)`, `atmosphere(name, out)`:
+/// parameter `name` of the last shader of that type already run on this
+/// grid, as it left it.
+fn stage_param(ex: &mut Exec, kind: ShaderType, name: &str, out: Opd) -> bool {
+    let prior = ex.prior;
+    let Some((shader, ctx)) = prior
+        .iter()
+        .rev()
+        .filter_map(|s| s.shader.as_ref().map(|sh| (sh, &s.ctx)))
+        .find(|(sh, _)| sh.shader_type() == kind)
+    else {
+        return false;
+    };
+    let found = gather(shader, ctx, name, out, ex.n);
+    found.is_some_and(|v| put(ex, out, v))
+}
+
+/// A parameter's value read from another shader's storage.
+enum Found {
+    /// Component-major: component k of point i at `k * n + i`.
+    Floats(Vec<f32>),
+    Text(String),
+}
+
+/// Reads parameter `name` of `shader` from its storage `ctx`, if its type
+/// agrees with the destination `out`.
+fn gather(shader: &Shader, ctx: &Context, name: &str, out: Opd, n: usize) -> Option<Found> {
+    let (_, param) = shader.param(name)?;
     match (param.opd, out) {
         (Opd::V(src), Opd::V(dst))
             if param.class() != Class::X && src.comps == dst.comps && src.elems == dst.elems =>
         {
             let total = src.comps as usize * src.elems as usize;
-            let mut vals = vec![0.0f32; total * ex.n];
-            for k2 in 0..total {
-                for i in 0..ex.n {
-                    let idx = src.off as usize + k2;
-                    vals[k2 * ex.n + i] = match src.base {
-                        FRAME_U => slot.ctx.uniform.get(idx).copied().unwrap_or(0.0),
-                        FRAME_V => slot
-                            .ctx
+            let mut vals = vec![0.0f32; total * n];
+            for k in 0..total {
+                let idx = src.off as usize + k;
+                for i in 0..n {
+                    vals[k * n + i] = match src.base {
+                        FRAME_U => ctx.uniform.get(idx).copied().unwrap_or(0.0),
+                        FRAME_V => ctx
                             .varying
-                            .get(idx * slot.ctx.stride + i)
+                            .get(idx * ctx.stride + i)
                             .copied()
                             .unwrap_or(0.0),
                         _ => shader.consts.floats.get(idx).copied().unwrap_or(0.0),
                     };
                 }
             }
+            Some(Found::Floats(vals))
+        }
+        (Opd::S(src), Opd::S(_)) => {
+            let table = if src.konst {
+                &shader.consts.strings
+            } else {
+                &ctx.strings
+            };
+            table.get(src.idx as usize).cloned().map(Found::Text)
+        }
+        _ => None,
+    }
+}
+
+/// Writes a gathered value to `out` on the active lanes.
+fn put(ex: &mut Exec, out: Opd, found: Found) -> bool {
+    match (out, found) {
+        (Opd::V(dst), Found::Floats(vals)) => {
+            let total = dst.comps as usize * dst.elems as usize;
             let n = ex.n;
             for i in ex.lanes_for(dst.varying) {
                 if ex.should_write(dst.varying, i) {
-                    for k2 in 0..total {
+                    for k in 0..total {
                         ex.write(
                             dst,
-                            k2 / dst.comps as usize,
-                            k2 % dst.comps as usize,
+                            k / dst.comps as usize,
+                            k % dst.comps as usize,
                             i,
-                            vals[k2 * n + i],
+                            vals[k * n + i],
                         );
                     }
                 }
             }
             true
         }
-        (Opd::S(src), Opd::S(dst)) => {
-            let text = if src.konst {
-                shader.consts.strings.get(src.idx as usize).cloned()
-            } else {
-                slot.ctx.strings.get(src.idx as usize).cloned()
-            };
-            match text {
-                Some(t) => {
-                    ex.set_string(dst, 0, &t);
-                    true
-                }
-                None => false,
-            }
+        (Opd::S(dst), Found::Text(t)) => {
+            ex.set_string(dst, 0, &t);
+            true
         }
         _ => false,
     }
