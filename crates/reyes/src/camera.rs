@@ -67,7 +67,16 @@ impl Camera {
             }
         };
         let [l, r, b, t] = opts.window();
-        let (w, h) = ((r - l).max(1e-12), (t - b).max(1e-12));
+        // A window given right-to-left or bottom-to-top flips the image; a
+        // window of no width is given a tiny one (no division by zero).
+        let span = |d: f32| {
+            if d.abs() < 1e-12 {
+                1e-12f32.copysign(d)
+            } else {
+                d
+            }
+        };
+        let (w, h) = (span(r - l), span(t - b));
         // NDC: x from the window's left (0) to right (1), y from its top (0) to bottom (1).
         let screen_to_ndc = Mat4::translate(Vec3::new(-l, -t, 0.0))
             * Mat4::scale(Vec3::new(1.0 / w, -1.0 / h, 1.0));

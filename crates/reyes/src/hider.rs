@@ -469,6 +469,23 @@ impl Samples {
         [out[0], out[1], out[2], alpha]
     }
 
+    /// The depth of the nearest opaque surface over each pixel of `rect`
+    /// (x0, y0, w, h): the least of its samples' (infinity where none is
+    /// covered), as shadow maps want, in `out[..][0]`. Transparent surfaces
+    /// cast no shadow.
+    pub fn nearest_depth(&self, rect: (i32, i32, i32, i32), out: &mut Vec<[f32; 4]>) {
+        out.clear();
+        for py in rect.1..rect.1 + rect.3 {
+            for px in rect.0..rect.0 + rect.2 {
+                let base = self.index(px, py);
+                let z = self.zs[base..base + self.per]
+                    .iter()
+                    .fold(f32::INFINITY, |a, &b| a.min(b));
+                out.push([z, 0.0, 0.0, 0.0]);
+            }
+        }
+    }
+
     /// Filters the samples into the pixels of `rect` (x0, y0, w, h), which
     /// must lie inside the sampled rectangle less the filter's radius,
     /// writing them to `out` row by row.

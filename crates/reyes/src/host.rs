@@ -1,12 +1,12 @@
 //! What shaders ask of the renderer: named coordinate systems, textures,
-//! attributes and options, and where `printf` output goes.
+//! shadow maps, attributes and options, and where `printf` output goes.
 
 use crate::attributes::Attributes;
 use crate::camera::Camera;
 use crate::options::Options;
-use ribtools_math::Mat4;
+use ribtools_math::{Mat4, Vec3};
 use ribtools_texture::TextureCache;
-use shadevm::{EnvironmentQuery, Host, TextureQuery, Value};
+use shadevm::{EnvironmentQuery, Host, TextureOptions, TextureQuery, Value};
 use std::collections::HashMap;
 
 /// Scene-wide services, shared by all threads.
@@ -78,6 +78,47 @@ impl Host for GridHost<'_> {
                     .map(|(_, v)| v.clone())
             }
         })
+    }
+
+    /// `shadow()`: points (camera space) to world space, then into the
+    /// map's camera. The bias is the call's `"bias"`, else
+    /// `Option "shadow" "bias"`, else 0.225 (prman's default).
+    fn shadow(
+        &self,
+        name: &str,
+        p: [&[f32]; 3],
+        active: &[bool],
+        options: &TextureOptions,
+        out: &mut [f32],
+    ) -> bool {
+        let Some(map) = self.scene.textures.shadow_map(name) else {
+            return false;
+        };
+        let Some(to_world) = self.scene.camera.world_to_camera.inverse() else {
+            return false;
+        };
+        let bias = if options.bias != 0.0 {
+            options.bias
+        } else {
+            match self.option("shadow:bias") {
+                Some(Value::Floats(f)) if !f.is_empty() => f[0],
+                _ => 0.225,
+            }
+        };
+        let blur = options.sblur.max(options.tblur);
+        // One sample for a sharp lookup; a blurred one needs a pattern.
+        let samples = if blur > 0.0 {
+            (options.samples as usize).max(16)
+        } else {
+            (options.samples as usize).max(1)
+        };
+        for (i, o) in out.iter_mut().enumerate() {
+            if active.get(i).copied().unwrap_or(false) {
+                let pc = Vec3::new(p[0][i], p[1][i], p[2][i]);
+                *o = map.occlusion(to_world.transform_point(pc), bias, blur, samples);
+            }
+        }
+        true
     }
 
     fn clipping(&self) -> (f32, f32) {

@@ -46,6 +46,10 @@ pub struct Config {
     pub progress: Box<dyn Fn(usize, usize) + Sync>,
     /// Receives `printf` output of shaders.
     pub print: Arc<dyn Fn(&str) + Send + Sync>,
+    /// Where relative names of files the scene writes (Display,
+    /// MakeShadow, MakeTexture) go; `None`: the current folder. Shadow
+    /// lookups look there too.
+    pub output_dir: Option<PathBuf>,
     /// Keep each frame's pixels in its [`FrameReport`] (for tests and
     /// embedding); otherwise they are dropped once written.
     pub keep_images: bool,
@@ -60,6 +64,7 @@ impl Default for Config {
             crop: None,
             progress: Box::new(|_, _| {}),
             print: Arc::new(|_| {}),
+            output_dir: None,
             keep_images: false,
         }
     }
@@ -140,6 +145,7 @@ pub fn render_source(
     let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
     let library = shaders::Library::new(vec![dir.to_path_buf(), cwd]);
     let mut state = scene::State::new(&library);
+    state.output_dir = config.output_dir.clone();
     state.options.shader_path = vec![dir.display().to_string(), ".".into()];
     state.options.texture_path = state.options.shader_path.clone();
     let mut report = Report {
@@ -248,7 +254,17 @@ fn flush(
 ) -> Result<(), RenderError> {
     let _ = dir;
     for mut frame in std::mem::take(&mut state.frames) {
-        if let Some(n) = config.long_side {
+        // A depth frame (`Display "x.shd" "shadow" "z"`, or a "zfile") makes
+        // a shadow map: at its own resolution, uncropped, written where the
+        // Display says (`-o`, `--long-side` and `--crop` are for pictures).
+        let shadow_map = frame
+            .options
+            .display
+            .as_ref()
+            .is_some_and(|d| d.mode == "z" || d.kind == "shadow" || d.kind == "zfile");
+        if shadow_map {
+            frame.options.crop = [0.0, 1.0, 0.0, 1.0];
+        } else if let Some(n) = config.long_side {
             let o = &mut frame.options;
             let aspect = o.aspect();
             let long = o.xres.max(o.yres).max(1) as f32;
@@ -256,13 +272,13 @@ fn flush(
             o.yres = ((o.yres as f32 * n as f32 / long).round() as u32).max(1);
             o.frame_aspect = Some(aspect);
         }
-        if let Some(c) = config.crop {
+        if let (Some(c), false) = (config.crop, shadow_map) {
             frame.options.crop = c;
         }
         let file = match (&config.output, &frame.options.display) {
-            (Some(o), _) => o.clone(),
-            (None, Some(d)) if d.kind != "framebuffer" => PathBuf::from(&d.name),
-            _ => PathBuf::from(format!("frame{:04}.tif", frame.number)),
+            (Some(o), _) if !shadow_map => o.clone(),
+            (_, Some(d)) if d.kind != "framebuffer" => state.output_file(&d.name),
+            _ => state.output_file(&format!("frame{:04}.tif", frame.number)),
         };
         let exr = file
             .extension()
@@ -288,6 +304,7 @@ fn flush(
             .texture_path
             .iter()
             .map(PathBuf::from)
+            .chain(state.output_dir.clone())
             .collect();
         let host = host::RenderHost {
             camera: camera.clone(),
@@ -311,8 +328,11 @@ fn flush(
             &host,
             &default,
             config.threads,
-            channels,
-            depth,
+            if shadow_map {
+                render::Pixels::NearestDepth
+            } else {
+                render::Pixels::Color { channels, depth }
+            },
             &*config.progress,
             &stats,
         );
@@ -324,7 +344,20 @@ fn flush(
                 .messages
                 .extend(e.iter().map(|m| format!("warning: {m}")));
         }
-        image.save(&file).map_err(RenderError::Write)?;
+        if shadow_map {
+            let map = ribtools_texture::ShadowMap {
+                width: image.width,
+                height: image.height,
+                perspective: camera.perspective,
+                world_to_camera: camera.world_to_camera,
+                camera_to_raster: camera.camera_to_raster,
+                depth: image.floats().to_vec(),
+            };
+            map.save(&file)
+                .map_err(|e| RenderError::Write(e.to_string()))?;
+        } else {
+            image.save(&file).map_err(RenderError::Write)?;
+        }
         report.frames.push(FrameReport {
             file,
             width: image.width,

@@ -113,6 +113,22 @@ impl Image {
         }
     }
 
+    /// Stores channel values as they are (float images: depth maps).
+    pub fn put_raw(&mut self, x: u32, y: u32, v: &[f32]) {
+        if x >= self.width || y >= self.height || self.depth != Depth::F32 {
+            return;
+        }
+        let base = (y as usize * self.width as usize + x as usize) * self.channels;
+        for (c, x) in v.iter().take(self.channels).enumerate() {
+            self.floats[base + c] = *x;
+        }
+    }
+
+    /// The float channels (empty unless the depth is `F32`).
+    pub fn floats(&self) -> &[f32] {
+        &self.floats
+    }
+
     /// Copies `tile` (of the same channels and depth) in with its top-left
     /// corner at (x, y); what falls outside is dropped.
     pub fn blit(&mut self, tile: &Image, x: u32, y: u32) {

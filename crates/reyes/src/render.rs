@@ -39,17 +39,29 @@ enum Slot {
 
 /// Renders `pieces` into an image of the crop window.
 #[allow(clippy::too_many_arguments)]
+/// What a frame's pixels hold.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Pixels {
+    /// Filtered, exposed and quantized colour (and alpha with 4 channels).
+    Color { channels: usize, depth: Depth },
+    /// The camera depth of the nearest opaque surface per pixel (shadow maps).
+    NearestDepth,
+}
+
 pub fn render(
     pieces: Vec<Piece>,
     camera: &Camera,
     host: &RenderHost,
     default_surface: &Arc<ShaderInstance>,
     threads: usize,
-    channels: usize,
-    depth: Depth,
+    pixels: Pixels,
     progress: &(dyn Fn(usize, usize) + Sync),
     stats: &Stats,
 ) -> Image {
+    let (channels, depth, depth_pass) = match pixels {
+        Pixels::Color { channels, depth } => (channels, depth, false),
+        Pixels::NearestDepth => (1, Depth::F32, true),
+    };
     let o = &host.options;
     let (xres, yres) = (o.xres as i32, o.yres as i32);
     let x0 = ((o.crop[0] * xres as f32).ceil() as i32).clamp(0, xres);
@@ -224,8 +236,12 @@ pub fn render(
                             slots.lock().unwrap_or_else(|e| e.into_inner())[i] = Slot::Freed;
                         }
                     }
-                    samples.filter((px0, py0, pw, ph), &pattern, &mut pixels);
-                    if let Some(imager) = &o.imager {
+                    if depth_pass {
+                        samples.nearest_depth((px0, py0, pw, ph), &mut pixels);
+                    } else {
+                        samples.filter((px0, py0, pw, ph), &pattern, &mut pixels);
+                    }
+                    if let (Some(imager), false) = (&o.imager, depth_pass) {
                         let rect = (px0, py0, pw as usize, ph as usize);
                         if let Err(e) = crate::imager::apply(
                             imager,
@@ -247,7 +263,11 @@ pub fn render(
                         for xx in 0..pw {
                             let px = pixels[(yy * pw + xx) as usize];
                             let frame = ((px0 - x0 + xx) as u32, (py0 - y0 + yy) as u32);
-                            tile.put_dithered(xx as u32, yy as u32, frame, px, &q);
+                            if depth_pass {
+                                tile.put_raw(xx as u32, yy as u32, &px[..1]);
+                            } else {
+                                tile.put_dithered(xx as u32, yy as u32, frame, px, &q);
+                            }
                         }
                     }
                     image.lock().unwrap_or_else(|e| e.into_inner()).blit(

@@ -26,6 +26,9 @@ pub struct Frame {
 /// The interpreter's state.
 pub struct State<'l> {
     pub options: Options,
+    /// Where relative names of files the scene writes (Display,
+    /// MakeShadow, MakeTexture) go; `None`: the current folder.
+    pub output_dir: Option<std::path::PathBuf>,
     pub attrs: Attributes,
     pub ctm: Mat4,
     stack: Vec<(Attributes, Mat4, bool)>,
@@ -75,6 +78,7 @@ impl<'l> State<'l> {
     pub fn new(library: &'l Library) -> State<'l> {
         State {
             options: Options::default(),
+            output_dir: None,
             attrs: Attributes::default(),
             ctm: Mat4::IDENTITY,
             stack: Vec::new(),
@@ -314,6 +318,10 @@ impl<'l> State<'l> {
                     mode: self.arg_str(&r, 2).unwrap_or_else(|| "rgba".into()),
                 });
             }
+            "MakeShadow" => self.make_shadow(&r),
+            // Textures are read from image files as they are (mipmaps are
+            // built on load), so making one is a copy.
+            "MakeTexture" | "MakeLatLongEnvironment" => self.copy_texture(&r),
             "Option" => self.option(&r),
             "Attribute" => self.attribute(&r),
             "Declare" => {
@@ -584,6 +592,65 @@ impl<'l> State<'l> {
     }
 
     /// A shader instance from `Surface "name" params…` (None: not found, warned).
+    /// An input file of a `Make...` request: where the scene writes files
+    /// (a zfile it rendered), then along the texture search path, else as
+    /// given.
+    fn input_file(&self, name: &str) -> std::path::PathBuf {
+        let p = std::path::Path::new(name);
+        let written = self.output_file(name);
+        std::iter::once(written)
+            .chain(
+                self.options
+                    .texture_path
+                    .iter()
+                    .map(|d| std::path::Path::new(d).join(p)),
+            )
+            .find(|c| c.is_file())
+            .unwrap_or_else(|| p.to_path_buf())
+    }
+
+    /// Where the scene writes a file it names.
+    pub fn output_file(&self, name: &str) -> std::path::PathBuf {
+        match &self.output_dir {
+            Some(d) => d.join(name),
+            None => std::path::PathBuf::from(name),
+        }
+    }
+
+    /// `MakeShadow "depth.z" "map.shd"`: a depth file (written by a
+    /// `"zfile"` display) becomes a shadow map.
+    fn make_shadow(&mut self, r: &Request) {
+        let (Some(src), Some(dst)) = (self.arg_str(r, 0), self.arg_str(r, 1)) else {
+            self.warn(
+                r.span,
+                "MakeShadow needs an input and an output file; ignored",
+            );
+            return;
+        };
+        let made = ribtools_texture::ShadowMap::load(&self.input_file(&src))
+            .and_then(|m| m.save(&self.output_file(&dst)));
+        if let Err(e) = made {
+            self.warn(r.span, format!("MakeShadow: {e}"));
+        }
+    }
+
+    /// `MakeTexture "in.tif" "out.tx" ...`: the image is copied as it is.
+    fn copy_texture(&mut self, r: &Request) {
+        let (Some(src), Some(dst)) = (self.arg_str(r, 0), self.arg_str(r, 1)) else {
+            self.warn(
+                r.span,
+                format!("{} needs an input and an output file; ignored", r.name),
+            );
+            return;
+        };
+        if let Err(e) = std::fs::copy(self.input_file(&src), self.output_file(&dst)) {
+            self.warn(
+                r.span,
+                format!("{}: cannot copy `{src}` to `{dst}`: {e}", r.name),
+            );
+        }
+    }
+
     /// `LightSource "handle" "shadername" ...` (name and handle swapped,
     /// as some exporters wrote it): when the first argument names no shader
     /// and the second, a string, does, the two are swapped with a warning.

@@ -109,7 +109,16 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
     if (nu.saturating_mul(nv) > MAX_GRID || nu > MAX_SIDE || nv > MAX_SIDE) && depth < MAX_DEPTH {
         return Verdict::Split(nu >= nv);
     }
-    let (nu, nv) = (nu.min(MAX_SIDE), nv.min(MAX_SIDE));
+    // A piece still too big after MAX_DEPTH splits is degenerate (a
+    // near-singular projection, or a window of almost no size): it is
+    // diced coarsely, so that such input cannot cost millions of
+    // micropolygons per piece.
+    let side = if nu.saturating_mul(nv) > MAX_GRID {
+        8
+    } else {
+        MAX_SIDE
+    };
+    let (nu, nv) = (nu.min(side), nv.min(side));
     // The exact bound of the grid's points, padded by the displacement bound.
     let mut all = Vec::with_capacity((nu + 1) * (nv + 1));
     for j in 0..=nv {

@@ -53,6 +53,8 @@ fn render_long(text: &str, long: u32) -> Result<Report, RenderError> {
     let config = Config {
         threads: 1,
         output: Some(dir.0.join("out.tif")),
+        // Depth frames and MakeShadow write where the Display says.
+        output_dir: Some(dir.0.clone()),
         long_side: Some(long),
         ..Config::default()
     };
@@ -583,11 +585,21 @@ fn option_request() -> BoxedStrategy<String> {
         args(2).prop_map(|a| format!("Exposure {a}")),
         (word(&["rgba", "z"]), args(4)).prop_map(|(m, a)| format!("Quantize {m} {a}")),
         (
-            word(&["out.tif", "+extra.tif", "out.png", "out.exr"]),
-            word(&["file", "tiff", "framebuffer", "zfile"]),
+            word(&["out.tif", "+extra.tif", "out.png", "out.exr", "map.shd"]),
+            word(&["file", "tiff", "framebuffer", "zfile", "shadow"]),
             word(&["rgb", "rgba", "z", "a"])
         )
             .prop_map(|(n, k, m)| format!("Display {n} {k} {m}")),
+        (
+            word(&["out.tif", "out.png", "scene.rib", "nosuch.z"]),
+            word(&["map.shd", "out.tx", ""])
+        )
+            .prop_map(|(a, b)| format!("MakeShadow {a} {b}")),
+        (
+            word(&["out.tif", "out.png", "nosuch.tif"]),
+            word(&["out.tx", ""])
+        )
+            .prop_map(|(a, b)| format!("MakeTexture {a} {b} \"periodic\" \"clamp\" \"box\" 1 1")),
         (
             word(&["shader", "texture", "archive"]),
             word(&["@", "&", "@:&", ".:@", "/nonexistent:&", ":::", "", "&:&:&"])

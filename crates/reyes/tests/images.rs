@@ -25,6 +25,7 @@ const REGIONS_SL: &str = include_str!("scenes/regions.sl");
 const TEXCOLOR_SL: &str = include_str!("scenes/texcolor.sl");
 const SPACES_SL: &str = include_str!("scenes/spaces.sl");
 const SHOWST_SL: &str = include_str!("scenes/showst.sl");
+const SHADOWDISTANT_SL: &str = include_str!("scenes/shadowdistant.sl");
 
 // ---------------------------------------------------------------------------
 // Rendering helpers
@@ -659,6 +660,126 @@ WorldEnd
         }
     }
     bad.assert_none("message passing");
+}
+
+/// Shadow maps: a depth frame rendered from a light's camera (moved half a
+/// unit along x, so that a lookup must undo the light camera's transform)
+/// sees a square blocker at depth 1 in front of the ground at depth 3; the
+/// second frame lights the ground alone through `shadow()`, and the
+/// blocker's square (|x|, |y| < 0.5 in world space, pixels 24 to 39 at 16
+/// pixels a unit) is black while the rest has the full light. Made both
+/// ways: a "zfile" display then `MakeShadow`, and a "shadow" display.
+#[test]
+fn shadow_maps_darken_what_the_light_cannot_see() {
+    let dir = scratch("shadows");
+    write(&dir, "shadowdistant.sl", SHADOWDISTANT_SL);
+    let d = dir.display();
+    let ground = "Polygon \"P\" [-3 3 3  3 3 3  3 -3 3  -3 -3 3]";
+    let blocker = "Polygon \"P\" [-0.5 0.5 1  0.5 0.5 1  0.5 -0.5 1  -0.5 -0.5 1]";
+    let camera = "Format 64 64 1\nProjection \"orthographic\"\nScreenWindow -2 2 -2 2";
+    for (display, make) in [
+        (
+            format!("\"{d}/map.z\" \"zfile\" \"z\""),
+            format!("MakeShadow \"{d}/map.z\" \"{d}/map.shd\""),
+        ),
+        (format!("\"{d}/map.shd\" \"shadow\" \"z\""), String::new()),
+    ] {
+        let _ = std::fs::remove_file(dir.join("map.shd"));
+        let rib = format!(
+            r#"FrameBegin 1
+{camera}
+PixelSamples 1 1
+Display {display}
+Translate 0.5 0 0
+WorldBegin
+Surface "matte"
+{blocker}
+{ground}
+WorldEnd
+FrameEnd
+{make}
+FrameBegin 2
+{camera}
+PixelSamples 2 2
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+WorldBegin
+LightSource "shadowdistant" 1 "shadowname" "{d}/map.shd"
+Surface "matte" "Ka" 0 "Kd" 1
+{ground}
+WorldEnd
+FrameEnd
+"#
+        );
+        let frames = render(&dir, &rib, "lit.exr", 2);
+        assert_eq!(frames.len(), 2);
+        // The depth frame: camera x = world x + 0.5, so the blocker is at
+        // camera x in [0, 1], pixels 32 to 47.
+        let depth = &frames[0];
+        assert_eq!((depth.width, depth.height, depth.channels), (64, 64, 1));
+        let mut bad = Mismatches::default();
+        for py in 0..64 {
+            for px in 0..64 {
+                let inside = |a: u32, lo: u32, hi: u32| a > lo && a < hi;
+                let want = if inside(px, 32, 47) && inside(py, 24, 39) {
+                    1.0
+                } else if (px < 31 || px > 48) || (py < 23 || py > 40) {
+                    3.0
+                } else {
+                    continue; // the blocker's edge
+                };
+                bad.check("depth", px, py, depth.get(px, py)[0], want, 1e-5);
+            }
+        }
+        let lit = &frames[1];
+        for py in 0..64 {
+            for px in 0..64 {
+                let inside = |a: u32| (26..=37).contains(&a);
+                let outside = |a: u32| a <= 21 || a >= 42;
+                let want = if inside(px) && inside(py) {
+                    0.0
+                } else if outside(px) || outside(py) {
+                    1.0
+                } else {
+                    continue;
+                };
+                bad.check("lit", px, py, pixel(lit, px, py)[0], want, 1e-5);
+            }
+        }
+        bad.assert_none(&format!("shadow map made with {display}"));
+    }
+}
+
+/// A screen window given top-to-bottom (`ScreenWindow -1 1 1 -1`) flips
+/// the picture upside down, at normal cost: a constant polygon over the
+/// top half of the world lands in the bottom half of the image.
+#[test]
+fn an_inverted_screen_window_flips_the_image() {
+    let dir = scratch("flipped");
+    let rib = |window: &str| {
+        format!(
+            r#"Format 16 16 1
+Projection "orthographic"
+ScreenWindow {window}
+PixelSamples 1 1
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+WorldBegin
+Translate 0 0 1
+Surface "constant"
+Polygon "P" [-1 1 0  1 1 0  1 0 0  -1 0 0]
+WorldEnd
+"#
+        )
+    };
+    let upright = render_one(&dir, &rib("-1 1 -1 1"), "up.exr");
+    let flipped = render_one(&dir, &rib("-1 1 1 -1"), "down.exr");
+    for (x, y) in [(3, 3), (12, 5)] {
+        assert_eq!(pixel(&upright, x, y)[0], 1.0);
+        assert_eq!(pixel(&upright, x, 15 - y)[0], 0.0);
+        assert_eq!(pixel(&flipped, x, 15 - y)[0], 1.0);
+        assert_eq!(pixel(&flipped, x, y)[0], 0.0);
+    }
 }
 
 // ---------------------------------------------------------------------------

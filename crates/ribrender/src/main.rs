@@ -75,6 +75,8 @@ fn main() -> ExitCode {
         }),
         // Shader printf output goes to standard output, as with prman.
         print: std::sync::Arc::new(|s| print!("{s}")),
+        // Relative file names are the current folder's, as with prman.
+        output_dir: None,
         keep_images: false,
     };
     let mut map = SourceMap::new();

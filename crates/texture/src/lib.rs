@@ -6,8 +6,10 @@
 //! VM's [`shadevm::TextureQuery`] and [`shadevm::EnvironmentQuery`].
 
 mod mipmap;
+pub mod shadow;
 
 pub use mipmap::{Mipmap, Wrap};
+pub use shadow::{ShadowError, ShadowMap};
 
 use shadevm::{EnvironmentQuery, TextureQuery, Value};
 use std::collections::HashMap;
@@ -32,6 +34,7 @@ pub enum TextureError {
 pub struct TextureCache {
     search: Vec<PathBuf>,
     loaded: RwLock<HashMap<String, Option<Arc<Mipmap>>>>,
+    shadows: RwLock<HashMap<String, Option<Arc<ShadowMap>>>>,
     failures: RwLock<Vec<String>>,
 }
 
@@ -76,6 +79,31 @@ impl TextureCache {
             }
         };
         if let Ok(mut map) = self.loaded.write() {
+            map.insert(name.to_string(), loaded.clone());
+        }
+        loaded
+    }
+
+    /// The shadow map named `name`, loaded on first use; `None`
+    /// (remembered, and reported once) when it cannot be found or read.
+    pub fn shadow_map(&self, name: &str) -> Option<Arc<ShadowMap>> {
+        if let Some(t) = self.shadows.read().ok()?.get(name) {
+            return t.clone();
+        }
+        let loaded = match self.resolve(name) {
+            Some(path) => match ShadowMap::load(&path) {
+                Ok(m) => Some(Arc::new(m)),
+                Err(e) => {
+                    self.note_failure(e.to_string());
+                    None
+                }
+            },
+            None => {
+                self.note_failure(format!("shadow map `{name}` not found"));
+                None
+            }
+        };
+        if let Ok(mut map) = self.shadows.write() {
             map.insert(name.to_string(), loaded.clone());
         }
         loaded
