@@ -723,7 +723,7 @@ FrameEnd
                 let inside = |a: u32, lo: u32, hi: u32| a > lo && a < hi;
                 let want = if inside(px, 32, 47) && inside(py, 24, 39) {
                     1.0
-                } else if (px < 31 || px > 48) || (py < 23 || py > 40) {
+                } else if !(31..=48).contains(&px) || !(23..=40).contains(&py) {
                     3.0
                 } else {
                     continue; // the blocker's edge
