@@ -32,6 +32,10 @@ pub struct Attributes {
     pub name: String,
     /// `Attribute "displacementbound" "sphere" r`, in object space.
     pub displacement_bound: f32,
+    /// The raster area of the current `Detail` bound (infinite: none).
+    pub detail: f32,
+    /// `DetailRange` minvisible, lowertransition, uppertransition, maxvisible.
+    pub detail_range: Option<[f32; 4]>,
     /// Other attributes for `attribute()`, by name.
     pub extra: Arc<Vec<(String, shadevm::Value)>>,
 }
@@ -55,6 +59,8 @@ impl Default for Attributes {
             vbasis: bezier,
             name: String::new(),
             displacement_bound: 0.0,
+            detail: f32::INFINITY,
+            detail_range: None,
             extra: Arc::new(Vec::new()),
         }
     }

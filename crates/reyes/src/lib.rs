@@ -146,6 +146,7 @@ pub fn render_source(
     let library = shaders::Library::new(vec![dir.to_path_buf(), cwd]);
     let mut state = scene::State::new(&library);
     state.output_dir = config.output_dir.clone();
+    state.long_side = config.long_side;
     state.options.shader_path = vec![dir.display().to_string(), ".".into()];
     state.options.texture_path = state.options.shader_path.clone();
     let mut report = Report {
@@ -264,13 +265,8 @@ fn flush(
             .is_some_and(|d| d.mode == "z" || d.kind == "shadow" || d.kind == "zfile");
         if shadow_map {
             frame.options.crop = [0.0, 1.0, 0.0, 1.0];
-        } else if let Some(n) = config.long_side {
-            let o = &mut frame.options;
-            let aspect = o.aspect();
-            let long = o.xres.max(o.yres).max(1) as f32;
-            o.xres = ((o.xres as f32 * n as f32 / long).round() as u32).max(1);
-            o.yres = ((o.yres as f32 * n as f32 / long).round() as u32).max(1);
-            o.frame_aspect = Some(aspect);
+        } else {
+            frame.options = frame.options.scaled(config.long_side);
         }
         if let (Some(c), false) = (config.crop, shadow_map) {
             frame.options.crop = c;

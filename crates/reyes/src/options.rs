@@ -123,6 +123,20 @@ impl Options {
         }
     }
 
+    /// These options with the image scaled so that its longer side has
+    /// `long` pixels, keeping the frame's aspect (`--long-side`).
+    pub fn scaled(&self, long: Option<u32>) -> Options {
+        let mut o = self.clone();
+        if let Some(n) = long {
+            let aspect = o.aspect();
+            let longest = o.xres.max(o.yres).max(1) as f32;
+            o.xres = ((o.xres as f32 * n as f32 / longest).round() as u32).max(1);
+            o.yres = ((o.yres as f32 * n as f32 / longest).round() as u32).max(1);
+            o.frame_aspect = Some(aspect);
+        }
+        o
+    }
+
     /// Resolves a search path against the default (`@`) and previous (`&`) ones.
     pub fn resolve_path(spec: &str, previous: &[String], default: &[PathBuf]) -> Vec<String> {
         let mut out = Vec::new();

@@ -29,6 +29,10 @@ pub struct State<'l> {
     /// Where relative names of files the scene writes (Display,
     /// MakeShadow, MakeTexture) go; `None`: the current folder.
     pub output_dir: Option<std::path::PathBuf>,
+    /// `--long-side`, for the raster size of `Detail` bounds.
+    pub long_side: Option<u32>,
+    /// `RelativeDetail`.
+    relative_detail: f32,
     pub attrs: Attributes,
     pub ctm: Mat4,
     stack: Vec<(Attributes, Mat4, bool)>,
@@ -79,6 +83,8 @@ impl<'l> State<'l> {
         State {
             options: Options::default(),
             output_dir: None,
+            long_side: None,
+            relative_detail: 1.0,
             attrs: Attributes::default(),
             ctm: Mat4::IDENTITY,
             stack: Vec::new(),
@@ -183,13 +189,23 @@ impl<'l> State<'l> {
         match r.name.as_str() {
             "version"
             | "Hider"
-            | "Detail"
-            | "DetailRange"
             | "GeometricApproximation"
             | "Bound"
             | "SolidBegin"
-            | "SolidEnd"
-            | "RelativeDetail" => {}
+            | "SolidEnd" => {}
+            "Detail" => self.detail(&r, &n),
+            "DetailRange" => {
+                if n.len() >= 4 && n[..4].iter().all(|v| !v.is_nan()) {
+                    self.attrs.detail_range = Some([n[0], n[1], n[2], n[3]]);
+                } else {
+                    self.warn(r.span, "DetailRange needs 4 numbers; ignored");
+                }
+            }
+            "RelativeDetail" => {
+                if let Some(&k) = n.first().filter(|k| k.is_finite() && **k >= 0.0) {
+                    self.relative_detail = k;
+                }
+            }
             "Begin" | "End" | "WorldEnd" => {
                 if r.name == "WorldEnd" {
                     self.end_world();
@@ -461,6 +477,9 @@ impl<'l> State<'l> {
                     self.warn(r.span, format!("{name} before WorldBegin is ignored"));
                     return;
                 }
+                if !self.detail_visible() {
+                    return;
+                }
                 crate::build::primitive(self, &r);
             }
             name => {
@@ -592,6 +611,62 @@ impl<'l> State<'l> {
     }
 
     /// A shader instance from `Surface "name" params…` (None: not found, warned).
+    /// `Detail [xmin xmax ymin ymax zmin zmax]`: the raster area of that
+    /// object-space box (its corners' bounding rectangle, at the resolution
+    /// the frame will have), times `RelativeDetail`, is the current
+    /// detail; a box reaching behind the eye has infinite detail.
+    fn detail(&mut self, r: &Request, n: &[f32]) {
+        if n.len() < 6 || !n[..6].iter().all(|v| v.is_finite()) {
+            self.warn(r.span, "Detail needs a bound of 6 numbers; ignored");
+            return;
+        }
+        let Some(w2c) = self.world_to_camera else {
+            self.warn(r.span, "Detail before WorldBegin is ignored");
+            return;
+        };
+        let camera = crate::camera::Camera::new(&self.options.scaled(self.long_side), w2c);
+        let mut b = [
+            f32::INFINITY,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NEG_INFINITY,
+        ];
+        let mut behind = false;
+        for k in 0..8 {
+            let p = Vec3::new(n[k & 1], n[2 + ((k >> 1) & 1)], n[4 + ((k >> 2) & 1)]);
+            let c = self.ctm.transform_point(p);
+            behind |= camera.perspective && c.z() <= camera.near;
+            let q = camera.raster(c);
+            b = [
+                b[0].min(q.x()),
+                b[1].min(q.y()),
+                b[2].max(q.x()),
+                b[3].max(q.y()),
+            ];
+        }
+        let area = (b[2] - b[0]) * (b[3] - b[1]) * self.relative_detail;
+        self.attrs.detail = if behind || !area.is_finite() {
+            f32::INFINITY
+        } else {
+            area
+        };
+    }
+
+    /// Whether the current `DetailRange` keeps primitives at the current
+    /// detail. The range's transitions are not blended: a representation
+    /// is drawn from the middle of its lower transition to the middle of
+    /// its upper one, so that of two adjacent levels exactly one is drawn.
+    /// Without `Detail` the detail is infinite.
+    fn detail_visible(&self) -> bool {
+        let Some([min, low, up, max]) = self.attrs.detail_range else {
+            return true;
+        };
+        let d = self.attrs.detail;
+        let from = if min == low { min } else { 0.5 * (min + low) };
+        let to = if up == max { max } else { 0.5 * (up + max) };
+        d >= from && (d < to || (d == f32::INFINITY && to == f32::INFINITY))
+    }
+
     /// An input file of a `Make...` request: where the scene writes files
     /// (a zfile it rendered), then along the texture search path, else as
     /// given.

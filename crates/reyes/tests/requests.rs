@@ -158,3 +158,66 @@ fn a_light_with_name_and_handle_swapped_is_taken_as_meant() {
         "{all}"
     );
 }
+
+/// Level of detail: three representations of one object under
+/// `DetailRange`s, chosen by the raster area of its `Detail` box (2 × 2
+/// units of a 2-unit-wide orthographic window: the image's area in pixels).
+/// Red below 2.5 pixels, green to 250, blue above (the middles of the
+/// transitions); `--long-side` counts, as the area is the final image's.
+#[test]
+fn detail_range_picks_the_representation_by_raster_area() {
+    let dir = scratch("lod");
+    let colour = |format: u32, long_side: Option<u32>| {
+        let rib = format!(
+            r#"Format {format} {format} 1
+Projection "orthographic"
+PixelSamples 1 1
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+WorldBegin
+Translate 0 0 5
+Surface "constant"
+AttributeBegin
+Detail [-1 1 -1 1 -1 1]
+AttributeBegin
+DetailRange [0 0 1 4]
+Color [1 0 0]
+Polygon "P" [-2 -2 0  2 -2 0  2 2 0  -2 2 0]
+AttributeEnd
+AttributeBegin
+DetailRange [1 4 100 400]
+Color [0 1 0]
+Polygon "P" [-2 -2 0  2 -2 0  2 2 0  -2 2 0]
+AttributeEnd
+AttributeBegin
+DetailRange [100 400 1e30 1e30]
+Color [0 0 1]
+Polygon "P" [-2 -2 0  2 -2 0  2 2 0  -2 2 0]
+AttributeEnd
+AttributeEnd
+WorldEnd
+"#
+        );
+        let config = Config {
+            threads: 1,
+            output: Some(dir.join("out.exr")),
+            long_side,
+            keep_images: true,
+            ..Config::default()
+        };
+        let mut map = SourceMap::new();
+        let report = render_source(&mut map, "scene.rib", &rib, &dir, &config).expect("renders");
+        assert!(report.warnings.is_empty() && report.messages.is_empty());
+        let image = report.frames[0].image.as_ref().expect("kept");
+        let c = image.get(image.width / 2, image.height / 2);
+        [c[0], c[1], c[2]]
+    };
+    assert_eq!(colour(1, None), [1.0, 0.0, 0.0], "area 1");
+    assert_eq!(colour(8, None), [0.0, 1.0, 0.0], "area 64");
+    assert_eq!(colour(32, None), [0.0, 0.0, 1.0], "area 1024");
+    assert_eq!(
+        colour(8, Some(32)),
+        [0.0, 0.0, 1.0],
+        "area 1024 at --long-side 32"
+    );
+}
