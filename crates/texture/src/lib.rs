@@ -25,8 +25,6 @@ pub enum TextureError {
         #[source]
         source: image::ImageError,
     },
-    #[error("texture `{0}` not found")]
-    NotFound(String),
 }
 
 /// Loaded textures by name, shared between threads.
@@ -62,48 +60,45 @@ impl TextureCache {
     /// The texture named `name`, loading it on first use; `None` (remembered)
     /// when it cannot be found or read.
     pub fn get(&self, name: &str) -> Option<Arc<Mipmap>> {
-        if let Some(t) = self.loaded.read().ok()?.get(name) {
-            return t.clone();
-        }
-        let loaded = match self.resolve(name) {
-            Some(path) => match Mipmap::load(&path) {
-                Ok(m) => Some(Arc::new(m)),
-                Err(e) => {
-                    self.note_failure(e.to_string());
-                    None
-                }
-            },
-            None => {
-                self.note_failure(TextureError::NotFound(name.to_string()).to_string());
-                None
-            }
-        };
-        if let Ok(mut map) = self.loaded.write() {
-            map.insert(name.to_string(), loaded.clone());
-        }
-        loaded
+        self.cached(&self.loaded, name, "texture", |p| {
+            Mipmap::load(p).map_err(|e| e.to_string())
+        })
     }
 
     /// The shadow map named `name`, loaded on first use; `None`
     /// (remembered, and reported once) when it cannot be found or read.
     pub fn shadow_map(&self, name: &str) -> Option<Arc<ShadowMap>> {
-        if let Some(t) = self.shadows.read().ok()?.get(name) {
+        self.cached(&self.shadows, name, "shadow map", |p| {
+            ShadowMap::load(p).map_err(|e| e.to_string())
+        })
+    }
+
+    /// `name` from `cache`, else found along the search path and loaded
+    /// (a failure is noted once and remembered as `None`).
+    fn cached<T>(
+        &self,
+        cache: &RwLock<HashMap<String, Option<Arc<T>>>>,
+        name: &str,
+        what: &str,
+        load: impl FnOnce(&Path) -> Result<T, String>,
+    ) -> Option<Arc<T>> {
+        if let Some(t) = cache.read().ok()?.get(name) {
             return t.clone();
         }
         let loaded = match self.resolve(name) {
-            Some(path) => match ShadowMap::load(&path) {
+            Some(path) => match load(&path) {
                 Ok(m) => Some(Arc::new(m)),
                 Err(e) => {
-                    self.note_failure(e.to_string());
+                    self.note_failure(e);
                     None
                 }
             },
             None => {
-                self.note_failure(format!("shadow map `{name}` not found"));
+                self.note_failure(format!("{what} `{name}` not found"));
                 None
             }
         };
-        if let Ok(mut map) = self.shadows.write() {
+        if let Ok(mut map) = cache.write() {
             map.insert(name.to_string(), loaded.clone());
         }
         loaded
