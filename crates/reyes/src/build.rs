@@ -113,6 +113,11 @@ fn prim(state: &State) -> Arc<Prim> {
         attrs: Arc::new(state.attrs.clone()),
         object_to_camera: state.ctm,
         flip: state.attrs.orientation_rh,
+        motion: (state.ctm_close != state.ctm).then_some(crate::prim::Motion {
+            close: state.ctm_close,
+            t0: state.motion_times.0,
+            t1: state.motion_times.1,
+        }),
     })
 }
 

@@ -67,6 +67,12 @@ pub struct Pattern {
     per: usize,
     /// Per tile pixel and (padded) stratum: the offset inside the pixel.
     offsets: Vec<[f32; 2]>,
+    /// Per tile pixel and (padded) stratum: the shutter time, stratified
+    /// over the shutter and shuffled against the positions.
+    times: Vec<f32>,
+    /// Per tile pixel and time stratum (of `sx·sy`): the stratum that has it.
+    by_time: Vec<u32>,
+    shutter: (f32, f32),
     /// Per tile pixel, pixel reached (dy, dx from -r to r) and stratum: the
     /// filter weight. Empty when too large (weights are then computed per
     /// sample pixel).
@@ -74,13 +80,37 @@ pub struct Pattern {
 }
 
 impl Pattern {
-    pub fn new(sx: u32, sy: u32, filter: Filter) -> Pattern {
+    pub fn new(sx: u32, sy: u32, filter: Filter, shutter: (f32, f32)) -> Pattern {
         let (sx, sy) = (sx.clamp(1, 64), sy.clamp(1, 64));
         let (rx, ry) = filter.radius();
         let per = ((sx * sy) as usize).next_multiple_of(4);
+        let real = (sx * sy) as usize;
         let mut offsets = Vec::with_capacity((TILE * TILE) as usize * per);
+        let mut times = Vec::with_capacity((TILE * TILE) as usize * per);
+        let mut order: Vec<u32> = Vec::with_capacity(real);
+        let mut by_time = vec![0u32; (TILE * TILE) as usize * real];
         for ty in 0..TILE {
             for tx in 0..TILE {
+                // A shuffle of the time strata (Fisher–Yates on the hash).
+                order.clear();
+                order.extend(0..real as u32);
+                for i in (1..real).rev() {
+                    let h = hash01(tx as u32 ^ 0x5bd1_e995, ty as u32, i as u32);
+                    let j = ((h * (i + 1) as f32) as usize).min(i);
+                    order.swap(i, j);
+                }
+                let tile = (ty * TILE + tx) as usize;
+                for (k, &o) in order.iter().enumerate() {
+                    by_time[tile * real + o as usize] = k as u32;
+                }
+                for k in 0..per {
+                    let tj = hash01(tx as u32, ty as u32, (k as u32) * 2 + 0x4000_0000);
+                    let f = match order.get(k) {
+                        Some(&o) => (o as f32 + tj) / real as f32,
+                        None => 0.0,
+                    };
+                    times.push(shutter.0 + (shutter.1 - shutter.0) * f);
+                }
                 for k in 0..per as u32 {
                     let (i, j) = (k % sx, k / sx);
                     if j >= sy {
@@ -101,6 +131,9 @@ impl Pattern {
             ry,
             per,
             offsets,
+            times,
+            by_time,
+            shutter,
             weights: Vec::new(),
         };
         let size = pattern.offsets.len() * pattern.reach();
@@ -173,7 +206,8 @@ impl SampledGrid {
                     f32::INFINITY,
                     f32::NEG_INFINITY,
                 ];
-                for p in &grid.raster[j * nu..(j + 1) * nu] {
+                let close = grid.raster_close.get(j * nu..(j + 1) * nu).unwrap_or(&[]);
+                for p in grid.raster[j * nu..(j + 1) * nu].iter().chain(close) {
                     b = [
                         b[0].min(p[0]),
                         b[1].max(p[0]),
@@ -212,6 +246,13 @@ pub struct Samples {
     /// position, the depth of the nearest opaque surface, what it sees.
     xs: Vec<f32>,
     ys: Vec<f32>,
+    /// Per sample: the shutter time (for moving grids).
+    ts: Vec<f32>,
+    /// Per pixel and time stratum: which of the pixel's samples has it.
+    by_time: Vec<u32>,
+    /// Real (unpadded) strata per pixel, and the shutter.
+    real: usize,
+    shutter: (f32, f32),
     zs: Vec<f32>,
     surfaces: Vec<Surface>,
     /// Per sample: the grid (by `stamp`) that added its latest fragment.
@@ -238,6 +279,10 @@ impl Samples {
             per: 1,
             xs: Vec::new(),
             ys: Vec::new(),
+            ts: Vec::new(),
+            by_time: Vec::new(),
+            real: 1,
+            shutter: (0.0, 0.0),
             zs: Vec::new(),
             surfaces: Vec::new(),
             stamps: Vec::new(),
@@ -257,6 +302,10 @@ impl Samples {
         self.per = pattern.per;
         self.xs.clear();
         self.ys.clear();
+        self.ts.clear();
+        self.by_time.clear();
+        self.real = (pattern.sx * pattern.sy) as usize;
+        self.shutter = pattern.shutter;
         self.transparent.clear();
         for py in y0..y0 + h {
             for px in x0..x0 + w {
@@ -264,6 +313,13 @@ impl Samples {
                 for o in &pattern.offsets[t..t + self.per] {
                     self.xs.push(px as f32 + o[0]);
                     self.ys.push(py as f32 + o[1]);
+                }
+                // Times matter only with an open shutter.
+                if self.shutter.1 > self.shutter.0 {
+                    self.ts.extend_from_slice(&pattern.times[t..t + self.per]);
+                    let tile = Pattern::tile_index(px, py) * self.real;
+                    self.by_time
+                        .extend_from_slice(&pattern.by_time[tile..tile + self.real]);
                 }
             }
         }
@@ -305,6 +361,18 @@ impl Samples {
                     (j + 1) * nu + i,
                     (j + 1) * nu + i + 1,
                 ];
+                if !g.raster_close.is_empty() {
+                    if ids.iter().any(|&k| g.raster_close[k][2] < near) {
+                        continue;
+                    }
+                    if (!g.two_sided && !ids.iter().any(|&k| g.front[k]))
+                        || ids.iter().any(|&k| g.raster[k][2] < near)
+                    {
+                        continue;
+                    }
+                    self.moving_quad(g, ids, sg.opaque);
+                    continue;
+                }
                 let xs = ids.map(|k| g.raster[k][0]);
                 if xs.iter().all(|&x| x < bx0) || xs.iter().all(|&x| x > bx1) {
                     continue;
@@ -366,6 +434,111 @@ impl Samples {
                 s += 4;
             }
         }
+    }
+
+    /// Samples a micropolygon of a moving grid: each sample sees its
+    /// corners where they are at the sample's time (linearly between the
+    /// grid's open and close positions). The motion is cut into time
+    /// slices about a micropolygon's size long, each with its own bound,
+    /// so that the cost does not grow with the length of the path; within
+    /// a slice, samples are tested one at a time (only moving grids pay).
+    fn moving_quad(&mut self, g: &ShadedGrid, ids: [usize; 4], opaque: bool) {
+        let Some(motion) = g.motion else { return };
+        let (p, q) = (ids.map(|k| g.raster[k]), ids.map(|k| g.raster_close[k]));
+        let at = |k: usize, f: f32| -> [f32; 3] {
+            std::array::from_fn(|c| p[k][c] + f * (q[k][c] - p[k][c]))
+        };
+        let size = (0..4)
+            .flat_map(|a| (0..4).map(move |b| (a, b)))
+            .map(|(a, b)| (p[a][0] - p[b][0]).abs().max((p[a][1] - p[b][1]).abs()))
+            .fold(1.0f32, f32::max);
+        let travel = (0..4)
+            .map(|k| (q[k][0] - p[k][0]).abs().max((q[k][1] - p[k][1]).abs()))
+            .fold(0.0f32, f32::max);
+        // The whole path against this rectangle first.
+        let path = || p.iter().chain(q.iter());
+        let (bx0, by0) = (self.x0 as f32, self.y0 as f32);
+        let (bx1, by1) = ((self.x0 + self.w) as f32, (self.y0 + self.h) as f32);
+        if path().all(|v| v[0] < bx0)
+            || path().all(|v| v[0] > bx1)
+            || path().all(|v| v[1] < by0)
+            || path().all(|v| v[1] > by1)
+        {
+            return;
+        }
+        let slices = ((travel / size).ceil() as usize).clamp(1, 256);
+        let corners = [[ids[0], ids[1], ids[3]], [ids[0], ids[3], ids[2]]];
+        let flat = (!g.smooth).then_some(ids[0]);
+        for k in 0..slices {
+            let (f0, f1) = (k as f32 / slices as f32, (k + 1) as f32 / slices as f32);
+            let ends = [f0, f1].map(|f| [0, 1, 2, 3].map(|c| at(c, f)));
+            let all = || ends.iter().flatten();
+            let xmin = all().fold(f32::INFINITY, |a, v| a.min(v[0]));
+            let xmax = all().fold(f32::NEG_INFINITY, |a, v| a.max(v[0]));
+            let ymin = all().fold(f32::INFINITY, |a, v| a.min(v[1]));
+            let ymax = all().fold(f32::NEG_INFINITY, |a, v| a.max(v[1]));
+            let px0 = floor_i(xmin).max(self.x0);
+            let px1 = floor_i(xmax).min(self.x0 + self.w - 1);
+            let py0 = floor_i(ymin).max(self.y0);
+            let py1 = floor_i(ymax).min(self.y0 + self.h - 1);
+            if px0 > px1 || py0 > py1 {
+                continue;
+            }
+            // The time strata that can fall in this slice (the first and
+            // last slices also take the times before and after the motion).
+            let (lo, hi) = self.strata_between(
+                if k == 0 {
+                    f32::NEG_INFINITY
+                } else {
+                    motion.t0 + f0 * (motion.t1 - motion.t0)
+                },
+                if k + 1 == slices {
+                    f32::INFINITY
+                } else {
+                    motion.t0 + f1 * (motion.t1 - motion.t0)
+                },
+            );
+            for py in py0..=py1 {
+                for px in px0..=px1 {
+                    let base = self.index(px, py);
+                    let pixel = base / self.per * self.real;
+                    for m in lo..=hi {
+                        // A closed shutter: every sample is at its one time.
+                        let (s, f) = match self.by_time.get(pixel + m) {
+                            Some(&k) => {
+                                let s = base + k as usize;
+                                (s, motion.fraction(self.ts[s]))
+                            }
+                            None => (base + m, motion.fraction(self.shutter.0)),
+                        };
+                        if ((f * slices as f32) as usize).min(slices - 1) != k {
+                            continue;
+                        }
+                        let tris = [
+                            Edges::new(at(0, f), at(1, f), at(3, f)),
+                            Edges::new(at(0, f), at(3, f), at(2, f)),
+                        ];
+                        self.hit(g, s, &tris, &corners, flat, opaque);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The range of time strata (of a pixel's `real`) whose times may lie
+    /// between shutter times `a` and `b` (either order).
+    fn strata_between(&self, a: f32, b: f32) -> (usize, usize) {
+        let (s0, s1) = self.shutter;
+        let n = self.real;
+        if s1 - s0 <= 0.0 || !(s1 - s0).is_finite() {
+            return (0, n - 1);
+        }
+        let stratum = |t: f32| {
+            let u = ((t - s0) / (s1 - s0)).clamp(0.0, 1.0);
+            ((u * n as f32) as usize).min(n - 1)
+        };
+        let (x, y) = (stratum(a.min(b)), stratum(a.max(b)));
+        (x, y)
     }
 
     /// Records the surface at sample `s`, which lies in one of the
@@ -706,7 +879,7 @@ mod tests {
             xwidth: 2.0,
             ywidth: 2.0,
         };
-        let p = Pattern::new(2, 2, filter);
+        let p = Pattern::new(2, 2, filter, (0.0, 0.0));
         assert!(!p.weights.is_empty());
         assert_eq!(p.per, 4);
         let mut s = Samples::new();

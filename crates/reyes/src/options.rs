@@ -60,6 +60,8 @@ pub struct Options {
     pub projection: Projection,
     pub near: f32,
     pub far: f32,
+    /// `Shutter open close`: the times the pixel samples spread over.
+    pub shutter: (f32, f32),
     pub samples: (u32, u32),
     pub filter: FilterKind,
     pub filter_width: (f32, f32),
@@ -88,6 +90,7 @@ impl Default for Options {
             projection: Projection::Orthographic,
             near: f32::EPSILON,
             far: f32::MAX,
+            shutter: (0.0, 0.0),
             samples: (2, 2),
             filter: FilterKind::Gaussian,
             filter_width: (2.0, 2.0),

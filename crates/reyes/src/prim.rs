@@ -13,6 +13,39 @@ pub struct Prim {
     pub object_to_camera: Mat4,
     /// Flip the geometric normal: `Orientation "inside"`, or a mirroring transform.
     pub flip: bool,
+    /// Transform motion blur: where the primitive is at the end of its
+    /// motion (`None`: it does not move).
+    pub motion: Option<Motion>,
+}
+
+/// A primitive's motion: object space to camera space at time `t1` (at
+/// `t0` it is `Prim::object_to_camera`); points move linearly in between.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion {
+    pub close: Mat4,
+    pub t0: f32,
+    pub t1: f32,
+}
+
+impl Motion {
+    /// How far along its motion the primitive is at shutter time `t`.
+    #[inline]
+    pub fn fraction(&self, t: f32) -> f32 {
+        let span = self.t1 - self.t0;
+        if span.abs() < 1e-12 || !span.is_finite() {
+            return 0.0;
+        }
+        ((t - self.t0) / span).clamp(0.0, 1.0)
+    }
+}
+
+impl Prim {
+    /// The matrix from camera space at `t0` to camera space at `t1`: what
+    /// moves a shaded point to where the primitive ends its motion.
+    pub fn motion_delta(&self) -> Option<Mat4> {
+        let m = self.motion?;
+        Some(self.object_to_camera.inverse()? * m.close)
+    }
 }
 
 /// A parametric surface (or a part of one) to be split and diced.

@@ -74,7 +74,7 @@ pub fn render(
         ywidth: o.filter_width.1.max(0.5),
     };
     let (sx, sy) = o.samples;
-    let pattern = Pattern::new(sx, sy, filter);
+    let pattern = Pattern::new(sx, sy, filter, o.shutter);
     let (rx, ry) = pattern.radius();
     let window = [
         (x0 - rx - 1) as f32,

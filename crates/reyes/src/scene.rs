@@ -24,6 +24,34 @@ pub struct Frame {
 }
 
 /// The interpreter's state.
+/// The requests that set or change the current transform.
+pub fn is_transform(name: &str) -> bool {
+    matches!(
+        name,
+        "Identity"
+            | "Transform"
+            | "ConcatTransform"
+            | "Translate"
+            | "Scale"
+            | "Rotate"
+            | "Skew"
+            | "Perspective"
+            | "CoordSysTransform"
+    )
+}
+
+/// An open `MotionBegin` block.
+struct MotionBlock {
+    t0: f32,
+    t1: f32,
+    /// Requests seen in the block.
+    seen: std::collections::HashSet<String>,
+    /// The close transforms before the block's first transform sample.
+    close_before: Option<(Mat4, Option<Mat4>)>,
+    /// The block's last transform sample (when there is more than one).
+    last: Option<Request>,
+}
+
 pub struct State<'l> {
     pub options: Options,
     /// Where relative names of files the scene writes (Display,
@@ -35,7 +63,7 @@ pub struct State<'l> {
     relative_detail: f32,
     pub attrs: Attributes,
     pub ctm: Mat4,
-    stack: Vec<(Attributes, Mat4, bool)>,
+    stack: Vec<(Attributes, Mat4, Mat4, bool)>,
     pub decls: Declarations,
     lights: HashMap<String, Arc<ShaderInstance>>,
     pub coordsys: HashMap<String, Mat4>,
@@ -48,7 +76,13 @@ pub struct State<'l> {
     /// The options saved by each open `FrameBegin`, restored at `FrameEnd`.
     frame_options: Vec<Options>,
     /// Inside MotionBegin/End: only the first of each request applies.
-    motion: Option<(usize, std::collections::HashSet<String>)>,
+    motion: Option<MotionBlock>,
+    /// The current transform at the end of the motion (shutter close):
+    /// equal to `ctm` unless a `MotionBegin` block moved it.
+    pub ctm_close: Mat4,
+    world_to_camera_close: Option<Mat4>,
+    /// The times of the motion block that last moved a transform.
+    pub motion_times: (f32, f32),
     pub library: &'l Library,
     pub warnings: Vec<Diagnostic>,
     /// Frames completed (rendered by the caller as they come).
@@ -98,6 +132,9 @@ impl<'l> State<'l> {
             frame: 1,
             frame_options: Vec::new(),
             motion: None,
+            ctm_close: Mat4::IDENTITY,
+            world_to_camera_close: None,
+            motion_times: (0.0, 1.0),
             library,
             warnings: Vec::new(),
             frames: Vec::new(),
@@ -115,6 +152,52 @@ impl<'l> State<'l> {
 
     fn arg_str(&self, r: &Request, i: usize) -> Option<String> {
         r.args.get(i).and_then(|v| v.as_str()).map(str::to_string)
+    }
+
+    /// Runs `f` with the close transforms in place of the open ones.
+    fn in_close(&mut self, f: impl FnOnce(&mut Self)) {
+        std::mem::swap(&mut self.ctm, &mut self.ctm_close);
+        std::mem::swap(&mut self.world_to_camera, &mut self.world_to_camera_close);
+        f(self);
+        std::mem::swap(&mut self.ctm, &mut self.ctm_close);
+        std::mem::swap(&mut self.world_to_camera, &mut self.world_to_camera_close);
+    }
+
+    /// A transform request (see [`is_transform`]) applied to `ctm`.
+    fn transform(&mut self, r: &Request, n: &[f32]) {
+        match r.name.as_str() {
+            "Identity" => self.ctm = self.world_to_camera.unwrap_or(Mat4::IDENTITY),
+            "Transform" if n.len() >= 16 => {
+                let m = Mat4(std::array::from_fn(|i| n[i]));
+                self.ctm = m * self.world_to_camera.unwrap_or(Mat4::IDENTITY);
+            }
+            "ConcatTransform" if n.len() >= 16 => self.concat(Mat4(std::array::from_fn(|i| n[i]))),
+            "Translate" if n.len() >= 3 => {
+                self.concat(Mat4::translate(Vec3::new(n[0], n[1], n[2])))
+            }
+            "Scale" if n.len() >= 3 => self.concat(Mat4::scale(Vec3::new(n[0], n[1], n[2]))),
+            "Rotate" if n.len() >= 4 => {
+                self.concat(Mat4::rotate(n[0].to_radians(), Vec3::new(n[1], n[2], n[3])))
+            }
+            "Skew" => self.warn(r.span, "Skew is not supported; ignored"),
+            "Perspective" if !n.is_empty() => {
+                let f = 1.0 / (n[0].clamp(0.01, 179.0).to_radians() / 2.0).tan();
+                self.concat(Mat4([
+                    f, 0.0, 0.0, 0.0, 0.0, f, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0,
+                ]));
+            }
+            "CoordSysTransform" => match self
+                .arg_str(r, 0)
+                .and_then(|n| self.coordsys.get(&n).copied())
+            {
+                Some(m) => self.ctm = m,
+                None => self.warn(
+                    r.span,
+                    "CoordSysTransform names an unknown coordinate system",
+                ),
+            },
+            _ => self.warn(r.span, format!("{}: wrong arguments; ignored", r.name)),
+        }
     }
 
     fn concat(&mut self, m: Mat4) {
@@ -160,10 +243,24 @@ impl<'l> State<'l> {
             }
             return;
         }
-        if let Some((_, seen)) = &mut self.motion {
+        if let Some(block) = &mut self.motion {
             match r.name.as_str() {
                 "MotionEnd" => {
-                    self.motion = None;
+                    let block = self.motion.take();
+                    if let Some((last, (close, w2c_close))) = block
+                        .as_ref()
+                        .and_then(|b| b.last.clone().zip(b.close_before))
+                    {
+                        // The last sample moves the close transform from
+                        // where it was before the block.
+                        self.ctm_close = close;
+                        self.world_to_camera_close = w2c_close;
+                        let n = self.nums(&last);
+                        self.in_close(|s| s.transform(&last, &n));
+                        if let Some(b) = &block {
+                            self.motion_times = (b.t0, b.t1);
+                        }
+                    }
                     return;
                 }
                 // Requests that cannot move end a block whose MotionEnd is missing.
@@ -178,8 +275,16 @@ impl<'l> State<'l> {
                     );
                 }
                 name => {
-                    // The first sample of a moving transform or primitive.
-                    if !seen.insert(name.to_string()) {
+                    let first = block.seen.insert(name.to_string());
+                    if is_transform(name) {
+                        if first {
+                            block.close_before = Some((self.ctm_close, self.world_to_camera_close));
+                        } else {
+                            block.last = Some(r);
+                            return;
+                        }
+                    } else if !first {
+                        // Moving primitives and attributes: the first sample.
                         return;
                     }
                 }
@@ -225,6 +330,7 @@ impl<'l> State<'l> {
             }
             "WorldBegin" => {
                 self.world_to_camera = Some(self.ctm);
+                self.world_to_camera_close = Some(self.ctm_close);
                 self.coordsys.insert("world".into(), self.ctm);
                 self.coordsys.insert("camera".into(), Mat4::IDENTITY);
                 self.push();
@@ -358,41 +464,18 @@ impl<'l> State<'l> {
                     self.attrs = attrs;
                 }
             }
-            "Identity" => self.ctm = self.world_to_camera.unwrap_or(Mat4::IDENTITY),
-            "Transform" if n.len() >= 16 => {
-                let m = Mat4(std::array::from_fn(|i| n[i]));
-                self.ctm = m * self.world_to_camera.unwrap_or(Mat4::IDENTITY);
-            }
-            "ConcatTransform" if n.len() >= 16 => self.concat(Mat4(std::array::from_fn(|i| n[i]))),
-            "Translate" if n.len() >= 3 => {
-                self.concat(Mat4::translate(Vec3::new(n[0], n[1], n[2])))
-            }
-            "Scale" if n.len() >= 3 => self.concat(Mat4::scale(Vec3::new(n[0], n[1], n[2]))),
-            "Rotate" if n.len() >= 4 => {
-                self.concat(Mat4::rotate(n[0].to_radians(), Vec3::new(n[1], n[2], n[3])))
-            }
-            "Skew" => self.warn(r.span, "Skew is not supported; ignored"),
-            "Perspective" if !n.is_empty() => {
-                let f = 1.0 / (n[0].clamp(0.01, 179.0).to_radians() / 2.0).tan();
-                self.concat(Mat4([
-                    f, 0.0, 0.0, 0.0, 0.0, f, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0,
-                ]));
+            name if is_transform(name) => {
+                // The open transform, then the close one (warnings once).
+                self.transform(&r, &n);
+                let before = self.warnings.len();
+                self.in_close(|s| s.transform(&r, &n));
+                self.warnings.truncate(before);
             }
             "CoordinateSystem" | "ScopedCoordinateSystem" => {
                 if let Some(name) = self.arg_str(&r, 0) {
                     self.coordsys.insert(name, self.ctm);
                 }
             }
-            "CoordSysTransform" => match self
-                .arg_str(&r, 0)
-                .and_then(|n| self.coordsys.get(&n).copied())
-            {
-                Some(m) => self.ctm = m,
-                None => self.warn(
-                    r.span,
-                    "CoordSysTransform names an unknown coordinate system",
-                ),
-            },
             "Color" if n.len() >= 3 => self.attrs.color = [n[0], n[1], n[2]],
             "Opacity" if n.len() >= 3 => self.attrs.opacity = [n[0], n[1], n[2]],
             "Sides" if !n.is_empty() => self.attrs.two_sided = n[0] != 1.0,
@@ -455,7 +538,20 @@ impl<'l> State<'l> {
                 }
                 self.attrs.lights = Arc::new(list);
             }
-            "MotionBegin" => self.motion = Some((0, Default::default())),
+            "MotionBegin" => {
+                let t0 = n.first().copied().filter(|t| t.is_finite()).unwrap_or(0.0);
+                let t1 = n.last().copied().filter(|t| t.is_finite()).unwrap_or(1.0);
+                self.motion = Some(MotionBlock {
+                    t0,
+                    t1,
+                    seen: Default::default(),
+                    close_before: None,
+                    last: None,
+                });
+            }
+            "Shutter" if n.len() >= 2 && n[0].is_finite() && n[1].is_finite() => {
+                self.options.shutter = (n[0].min(n[1]), n[0].max(n[1]));
+            }
             "MotionEnd" => {}
             "ObjectBegin" => self.recording = Some((handle(r.args.first()), Vec::new())),
             "ObjectEnd" => self.warn(r.span, "ObjectEnd without ObjectBegin; ignored"),
@@ -495,19 +591,22 @@ impl<'l> State<'l> {
     }
 
     fn push(&mut self) {
-        self.stack.push((self.attrs.clone(), self.ctm, false));
+        self.stack
+            .push((self.attrs.clone(), self.ctm, self.ctm_close, false));
     }
 
     fn pop(&mut self) {
-        if let Some((a, m, _)) = self.stack.pop() {
+        if let Some((a, m, close, _)) = self.stack.pop() {
             self.attrs = a;
             self.ctm = m;
+            self.ctm_close = close;
         }
     }
 
     fn end_world(&mut self) {
         self.pop();
         let world_to_camera = self.world_to_camera.take().unwrap_or(Mat4::IDENTITY);
+        self.world_to_camera_close = None;
         let pieces = std::mem::take(&mut self.pieces);
         self.frames.push(Frame {
             options: self.options.clone(),

@@ -17,6 +17,10 @@ pub struct ShadedGrid {
     pub nv: usize,
     /// Raster x, y and camera depth z of each point.
     pub raster: Vec<[f32; 3]>,
+    /// A moving grid: each point's raster position at the end of the
+    /// primitive's motion (empty for a still one), and the motion's times.
+    pub raster_close: Vec<[f32; 3]>,
+    pub motion: Option<crate::prim::Motion>,
     pub color: Vec<[f32; 3]>,
     pub opacity: Vec<[f32; 3]>,
     /// Whether each point faces the camera (Ng towards the eye).
@@ -77,6 +81,8 @@ pub fn shade(
     let mut color = Vec::with_capacity(n);
     let mut opacity = Vec::with_capacity(n);
     let mut front = Vec::with_capacity(n);
+    let delta = prim.motion_delta();
+    let mut raster_close = Vec::with_capacity(if delta.is_some() { n } else { 0 });
     let comps = |g: Global| [0, 1, 2].map(|c| grid.component(g, c));
     let (pc, cc, oc, nc) = (
         comps(Global::P),
@@ -97,6 +103,10 @@ pub fn shade(
         let p = get3(Global::P, i);
         let r = camera.raster(p);
         raster.push([r.x(), r.y(), r.z()]);
+        if let Some(d) = &delta {
+            let q = camera.raster(d.transform_point(p));
+            raster_close.push([q.x(), q.y(), q.z()]);
+        }
         let c = get3(Global::Ci, i);
         let o = get3(Global::Oi, i);
         color.push(c.0);
@@ -113,6 +123,8 @@ pub fn shade(
         nu,
         nv,
         raster,
+        raster_close,
+        motion: delta.and(prim.motion),
         color,
         opacity,
         front,

@@ -49,6 +49,43 @@ enum Verdict {
     Dice(usize, usize, [f32; 4]),
 }
 
+/// Where a moving piece's point is at the end of its motion.
+fn close_point(p: &Piece, a: f32, b: f32) -> Option<Vec3> {
+    let m = p.prim.motion?;
+    let (u, v) = p.at(a, b);
+    Some(m.close.transform_point(p.surface.eval(u, v).p))
+}
+
+/// Grows raster bound `b` (x0, y0, x1, y1) by where a moving piece's
+/// points `(a, b)` end up; false if one is not finite or, under
+/// perspective, not in front of the eye.
+fn grow_by_motion(
+    p: &Piece,
+    camera: &Camera,
+    params: impl Iterator<Item = (f32, f32)>,
+    b: &mut [f32; 4],
+) -> bool {
+    if p.prim.motion.is_none() {
+        return true;
+    }
+    for (x, y) in params {
+        let Some(q) = close_point(p, x, y) else {
+            return true;
+        };
+        if !q.0.iter().all(|c| c.is_finite()) || (camera.perspective && q.z() < camera.near) {
+            return false;
+        }
+        let r = camera.raster(q);
+        *b = [
+            b[0].min(r.x()),
+            b[1].min(r.y()),
+            b[2].max(r.x()),
+            b[3].max(r.y()),
+        ];
+    }
+    true
+}
+
 fn camera_point(p: &Piece, a: f32, b: f32) -> Vec3 {
     let (u, v) = p.at(a, b);
     p.prim
@@ -97,6 +134,20 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
         .collect();
     let (len_u, len_v) = lengths(&ras);
     let mut b = bound(ras.iter().flatten());
+    let grid5 = |k: usize| {
+        (
+            (k % K) as f32 / (K - 1) as f32,
+            (k / K) as f32 / (K - 1) as f32,
+        )
+    };
+    if !grow_by_motion(p, camera, (0..K * K).map(grid5), &mut b) {
+        // Moving behind the eye: split until the pieces that do are small.
+        return if depth < MAX_DEPTH {
+            Verdict::Split(depth.is_multiple_of(2))
+        } else {
+            Verdict::Cull
+        };
+    }
     // Curvature between samples and displacement can reach past the samples.
     let pad = 0.1 * ((b[2] - b[0]).max(b[3] - b[1])) + displacement_pixels(db, &pts, camera);
     b = [b[0] - pad, b[1] - pad, b[2] + pad, b[3] + pad];
@@ -127,6 +178,11 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
         }
     }
     let mut b = bound(all.iter());
+    let params =
+        (0..=nv).flat_map(|j| (0..=nu).map(move |i| (i as f32 / nu as f32, j as f32 / nv as f32)));
+    if !grow_by_motion(p, camera, params, &mut b) {
+        return Verdict::Cull;
+    }
     let pad = displacement_pixels(db, &pts, camera) + 1.0;
     b = [b[0] - pad, b[1] - pad, b[2] + pad, b[3] + pad];
     if b[2] < window[0] || b[0] > window[2] || b[3] < window[1] || b[1] > window[3] {
@@ -141,7 +197,7 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
 /// are kept, and culled micropolygon by micropolygon by the hider).
 fn faces_away<const K: usize>(p: &Piece, pts: &[[Vec3; K]; K], camera: &Camera) -> bool {
     let attrs = &p.prim.attrs;
-    if attrs.two_sided || attrs.displacement.is_some() {
+    if attrs.two_sided || attrs.displacement.is_some() || p.prim.motion.is_some() {
         return false;
     }
     let flip = if p.prim.flip { -1.0 } else { 1.0 };

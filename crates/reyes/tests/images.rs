@@ -782,6 +782,68 @@ WorldEnd
     }
 }
 
+/// Transform motion blur: a white square (|x|, |y| ≤ 0.5) moving one unit
+/// along x over the shutter covers world x for the fraction of the time
+/// when x − 1/2 ≤ t ≤ x + 1/2, a triangle in x from −0.5 to 1.5 peaking at
+/// 0.5. The same when the camera moves instead (the picture then moves the
+/// other way), and no blur without a `Shutter` (the first position).
+#[test]
+fn motion_blur_spreads_a_moving_square_over_its_path() {
+    let dir = scratch("motion");
+    let square = r#"Polygon "P" [-0.5 0.5 0  0.5 0.5 0  0.5 -0.5 0  -0.5 -0.5 0]"#;
+    let scene = |shutter: &str, camera: &str, object: &str| {
+        format!(
+            r#"Format 64 64 1
+Projection "orthographic"
+ScreenWindow -2 2 -2 2
+PixelSamples 8 8
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+{shutter}
+{camera}
+Translate 0 0 1
+WorldBegin
+Surface "constant"
+{object}
+{square}
+WorldEnd
+"#
+        )
+    };
+    let moving = "MotionBegin [0 1]\nTranslate 0 0 0\nTranslate 1 0 0\nMotionEnd";
+    let camera = "MotionBegin [0 1]\nTranslate 0 0 0\nTranslate -1 0 0\nMotionEnd";
+    // Coverage of world x by a unit square whose centre moves from `from`
+    // to `from + by` (a mean over the shutter).
+    let coverage = |x: f64, from: f64, by: f64| {
+        let n = 4000;
+        (0..n)
+            .filter(|i| {
+                let t = (*i as f64 + 0.5) / n as f64;
+                (x - (from + by * t)).abs() <= 0.5
+            })
+            .count() as f64
+            / n as f64
+    };
+    let cases = [
+        ("object", scene("Shutter 0 1", "", moving), 1.0),
+        ("camera", scene("Shutter 0 1", camera, ""), -1.0),
+        ("no shutter", scene("", "", moving), 0.0),
+    ];
+    for (what, rib, by) in cases {
+        let img = render_one(&dir, &rib, "motion.exr");
+        let mut bad = Mismatches::default();
+        for py in 26..38 {
+            for px in 0..64 {
+                let x = -2.0 + (px as f64 + 0.5) / 16.0;
+                let want = coverage(x, 0.0, by);
+                // 64 samples a pixel, stratified in time: a few percent.
+                bad.check("coverage", px, py, pixel(&img, px, py)[0], want, 0.06);
+            }
+        }
+        bad.assert_none(&format!("motion blur ({what})"));
+    }
+}
+
 // ---------------------------------------------------------------------------
 // 4. Texture maps
 
