@@ -256,17 +256,17 @@ fn flush(
     let _ = dir;
     for mut frame in std::mem::take(&mut state.frames) {
         // A depth frame (`Display "x.shd" "shadow" "z"`, or a "zfile") makes
-        // a shadow map: at its own resolution, uncropped, written where the
-        // Display says (`-o`, `--long-side` and `--crop` are for pictures).
+        // a shadow map: uncropped, written where the Display says (`-o` and
+        // `--crop` are for pictures; `--long-side` scales every frame, so
+        // that it bounds what any frame costs).
         let shadow_map = frame
             .options
             .display
             .as_ref()
             .is_some_and(|d| d.mode == "z" || d.kind == "shadow" || d.kind == "zfile");
+        frame.options = frame.options.scaled(config.long_side);
         if shadow_map {
             frame.options.crop = [0.0, 1.0, 0.0, 1.0];
-        } else {
-            frame.options = frame.options.scaled(config.long_side);
         }
         if let (Some(c), false) = (config.crop, shadow_map) {
             frame.options.crop = c;
@@ -332,6 +332,12 @@ fn flush(
             &*config.progress,
             &stats,
         );
+        let dropped = stats.split_limit.load(std::sync::atomic::Ordering::Relaxed);
+        if dropped > 0 {
+            report.messages.push(format!(
+                "warning: {dropped} primitive(s) needed more split pieces than covering the image many times over would (a degenerate transform or shape?); the rest of them was dropped"
+            ));
+        }
         for f in host.textures.take_failures() {
             report.messages.push(format!("warning: {f}"));
         }

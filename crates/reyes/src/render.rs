@@ -25,6 +25,8 @@ pub struct Stats {
     pub grids: AtomicU64,
     pub micropolygons: AtomicU64,
     pub pieces: AtomicU64,
+    /// Primitives that needed more than `split::split_budget` pieces.
+    pub split_limit: AtomicU64,
     pub shader_errors: Mutex<Vec<String>>,
 }
 
@@ -94,7 +96,9 @@ pub fn render(
                 .into_par_iter()
                 .flat_map_iter(|p| {
                     let mut out = Vec::new();
-                    split::split(p, camera, window, &mut out);
+                    if !split::split(p, camera, window, &mut out) {
+                        stats.split_limit.fetch_add(1, Ordering::Relaxed);
+                    }
                     out
                 })
                 .collect()

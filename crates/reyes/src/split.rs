@@ -21,11 +21,29 @@ pub struct Diceable {
     pub bound: [f32; 4],
 }
 
+/// The most pieces one primitive may be split into and examined: what
+/// covering the whole image many times over would need at its shading
+/// rate, and at least 50 000. A degenerate primitive (a projective
+/// transform whose w changes sign across it, say) would otherwise split
+/// into millions.
+pub fn split_budget(camera: &Camera, shading_rate: f32) -> usize {
+    let pixels = camera.xres as f32 * camera.yres as f32;
+    let grids = pixels / (MAX_GRID as f32 * shading_rate.clamp(0.01, 1.0));
+    50_000 + (32.0 * grids).min(1e9) as usize
+}
+
 /// Splits `piece` into diceable pieces overlapping the raster window
-/// `window` (x0, y0, x1, y1).
-pub fn split(piece: Piece, camera: &Camera, window: [f32; 4], out: &mut Vec<Diceable>) {
+/// `window` (x0, y0, x1, y1). Returns false if it gave up after
+/// [`split_budget`] pieces (what was not diced yet is dropped).
+pub fn split(piece: Piece, camera: &Camera, window: [f32; 4], out: &mut Vec<Diceable>) -> bool {
+    let budget = split_budget(camera, piece.prim.attrs.shading_rate);
     let mut stack = vec![(piece, 0u32)];
+    let mut examined = 0usize;
     while let Some((p, depth)) = stack.pop() {
+        examined += 1;
+        if examined > budget {
+            return false;
+        }
         match examine(&p, camera, window, depth) {
             Verdict::Cull => {}
             Verdict::Split(along_u) => {
@@ -41,6 +59,7 @@ pub fn split(piece: Piece, camera: &Camera, window: [f32; 4], out: &mut Vec<Dice
             }),
         }
     }
+    true
 }
 
 enum Verdict {

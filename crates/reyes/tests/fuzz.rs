@@ -1017,3 +1017,29 @@ proptest! {
         let _ = render(&text);
     }
 }
+
+// ---------------------------------------------------------------- found
+
+/// A projective transform whose w changes sign across a cone split it into
+/// millions of pieces: the split budget stops it, with a warning.
+#[test]
+fn a_projective_transform_cannot_split_without_end() {
+    let start = Instant::now();
+    let report = render("WorldBegin\nPerspective 6\nCone 1e-30 -0.905125 6\n").expect("renders");
+    assert!(
+        report.messages.iter().any(|m| m.contains("split pieces")),
+        "{:?}",
+        report.messages
+    );
+    assert!(start.elapsed() < Duration::from_secs(10));
+}
+
+/// A shadow-map frame of a huge Format is scaled by `--long-side` like any
+/// other (it once allocated a 2³⁰-pixel depth map).
+#[test]
+fn a_huge_depth_frame_is_scaled_down() {
+    let report = render("Format 1e9 1e9 1\nDisplay \"map.shd\" \"shadow\" \"z\"\nWorldBegin\nSphere 1 -1 1 360\nWorldEnd\n")
+        .expect("renders");
+    let f = &report.frames[0];
+    assert!(f.width <= 8 && f.height <= 8, "{}x{}", f.width, f.height);
+}
