@@ -221,3 +221,46 @@ WorldEnd
         "area 1024 at --long-side 32"
     );
 }
+
+/// `MakeTexture` copies the image (textures are read by content, whatever
+/// the name), and a shader then reads the copy.
+#[test]
+fn make_texture_gives_a_texture_shaders_can_read() {
+    let dir = scratch("maketexture");
+    let red = image::RgbImage::from_pixel(4, 4, image::Rgb([255, 0, 0]));
+    red.save(dir.join("red.png")).expect("write a PNG");
+    std::fs::write(
+        dir.join("textured.sl"),
+        "surface textured(string map = \"\") { Oi = 1; Ci = color texture(map); }\n",
+    )
+    .unwrap();
+    let rib = "MakeTexture \"red.png\" \"red.tx\" \"periodic\" \"periodic\" \"box\" 1 1\n\
+               Format 4 4 1\nProjection \"orthographic\"\nPixelSamples 1 1\nQuantize \"rgba\" 0 0 0 0\n\
+               WorldBegin\nSurface \"textured\" \"map\" \"red.tx\"\n\
+               Polygon \"P\" [-2 -2 1  2 -2 1  2 2 1  -2 2 1]\nWorldEnd\n";
+    let config = Config {
+        threads: 1,
+        output: Some(dir.join("out.exr")),
+        output_dir: Some(dir.clone()),
+        keep_images: true,
+        ..Config::default()
+    };
+    let mut map = SourceMap::new();
+    let report = render_source(&mut map, "scene.rib", rib, &dir, &config).expect("renders");
+    let all: Vec<String> = report
+        .warnings
+        .iter()
+        .map(|w| map.render(w))
+        .chain(report.messages.clone())
+        .collect();
+    assert!(all.is_empty(), "{all:?}");
+    assert_eq!(
+        std::fs::read(dir.join("red.tx")).unwrap(),
+        std::fs::read(dir.join("red.png")).unwrap()
+    );
+    let p = report.frames[0].image.as_ref().unwrap().get(2, 2);
+    assert!(
+        (p[0] - 1.0).abs() < 1e-3 && p[1].abs() < 1e-3 && p[2].abs() < 1e-3,
+        "{p:?}"
+    );
+}
