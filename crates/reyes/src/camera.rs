@@ -15,6 +15,10 @@ pub struct Camera {
     pub near: f32,
     pub far: f32,
     pub perspective: bool,
+    /// Depth of field: (kx, ky, 1/focaldistance). A camera point at depth z
+    /// seen through lens point (lu, lv) of the unit disk is moved in raster
+    /// space by (kx·lu, ky·lv)·(1/focaldistance − 1/z).
+    pub lens: Option<[f32; 3]>,
 }
 
 impl Camera {
@@ -92,6 +96,37 @@ impl Camera {
             near,
             far,
             perspective: matches!(opts.projection, Projection::Perspective { .. }),
+            lens: None,
+        }
+        .with_lens(opts)
+    }
+
+    /// The thin lens of `DepthOfField` (perspective cameras only): the lens
+    /// radius focallength / (2 fstop), times the raster size of a unit of
+    /// x/z (and y/z).
+    fn with_lens(mut self, opts: &Options) -> Camera {
+        if let (Some((fstop, focal, distance)), true) = (opts.dof, self.perspective) {
+            let radius = focal / (2.0 * fstop);
+            // d raster / d (x/z): the first column of camera → raster.
+            let m = &self.camera_to_raster.0;
+            let (kx, ky) = (radius * m[0].abs(), radius * m[5].abs());
+            if kx.is_finite() && ky.is_finite() && (kx > 0.0 || ky > 0.0) {
+                self.lens = Some([kx, ky, 1.0 / distance]);
+            }
+        }
+        self
+    }
+
+    /// How far (raster x, y) a point at depth `z` moves for a lens point on
+    /// the disk's rim.
+    #[inline]
+    pub fn circle_of_confusion(&self, z: f32) -> [f32; 2] {
+        match self.lens {
+            Some([kx, ky, inv]) => {
+                let b = (inv - 1.0 / z.max(1e-6)).abs();
+                [kx * b, ky * b]
+            }
+            None => [0.0; 2],
         }
     }
 

@@ -72,6 +72,13 @@ pub struct Pattern {
     times: Vec<f32>,
     /// Per tile pixel and time stratum (of `sx·sy`): the stratum that has it.
     by_time: Vec<u32>,
+    /// Per tile pixel and (padded) stratum, with depth of field: the point
+    /// of the unit lens disk (stratified, shuffled against time and place).
+    lens: Vec<[f32; 2]>,
+    /// Per tile pixel and lens stratum: the stratum (sample) that has it.
+    by_lens: Vec<u32>,
+    /// Per lens stratum: its bound on the disk (u min, u max, v min, v max).
+    lens_cells: Vec<[f32; 4]>,
     shutter: (f32, f32),
     /// Per tile pixel, pixel reached (dy, dx from -r to r) and stratum: the
     /// filter weight. Empty when too large (weights are then computed per
@@ -80,7 +87,7 @@ pub struct Pattern {
 }
 
 impl Pattern {
-    pub fn new(sx: u32, sy: u32, filter: Filter, shutter: (f32, f32)) -> Pattern {
+    pub fn new(sx: u32, sy: u32, filter: Filter, shutter: (f32, f32), dof: bool) -> Pattern {
         let (sx, sy) = (sx.clamp(1, 64), sy.clamp(1, 64));
         let (rx, ry) = filter.radius();
         let per = ((sx * sy) as usize).next_multiple_of(4);
@@ -89,6 +96,22 @@ impl Pattern {
         let mut times = Vec::with_capacity((TILE * TILE) as usize * per);
         let mut order: Vec<u32> = Vec::with_capacity(real);
         let mut by_time = vec![0u32; (TILE * TILE) as usize * real];
+        let mut lens = Vec::with_capacity(if dof { (TILE * TILE) as usize * per } else { 0 });
+        let mut by_lens = vec![
+            0u32;
+            if dof {
+                (TILE * TILE) as usize * real
+            } else {
+                0
+            }
+        ];
+        let lens_cells: Vec<[f32; 4]> = if dof {
+            (0..real as u32)
+                .map(|o| lens_cell(o % sx, o / sx, sx, sy))
+                .collect()
+        } else {
+            Vec::new()
+        };
         for ty in 0..TILE {
             for tx in 0..TILE {
                 // A shuffle of the time strata (Fisher–Yates on the hash).
@@ -102,6 +125,27 @@ impl Pattern {
                 let tile = (ty * TILE + tx) as usize;
                 for (k, &o) in order.iter().enumerate() {
                     by_time[tile * real + o as usize] = k as u32;
+                }
+                if dof {
+                    // Lens strata: the sx × sy grid again, in another order
+                    // (the time order reversed and rotated).
+                    for k in 0..per {
+                        let Some(&o) = (k < real)
+                            .then(|| order[(real - 1 - k + real / 2) % real])
+                            .as_ref()
+                        else {
+                            lens.push([0.0, 0.0]);
+                            continue;
+                        };
+                        by_lens[tile * real + o as usize] = k as u32;
+                        let (i, j) = (o % sx, o / sx);
+                        let ju = hash01(tx as u32, ty as u32, (k as u32) * 2 + 0x2000_0000);
+                        let jv = hash01(tx as u32, ty as u32, (k as u32) * 2 + 0x2000_0001);
+                        lens.push(concentric_disk(
+                            (i as f32 + ju) / sx as f32,
+                            (j as f32 + jv) / sy as f32,
+                        ));
+                    }
                 }
                 for k in 0..per {
                     let tj = hash01(tx as u32, ty as u32, (k as u32) * 2 + 0x4000_0000);
@@ -133,6 +177,9 @@ impl Pattern {
             offsets,
             times,
             by_time,
+            lens,
+            by_lens,
+            lens_cells,
             shutter,
             weights: Vec::new(),
         };
@@ -208,11 +255,12 @@ impl SampledGrid {
                 ];
                 let close = grid.raster_close.get(j * nu..(j + 1) * nu).unwrap_or(&[]);
                 for p in grid.raster[j * nu..(j + 1) * nu].iter().chain(close) {
+                    let c = coc(grid.lens, p[2]);
                     b = [
-                        b[0].min(p[0]),
-                        b[1].max(p[0]),
-                        b[2].min(p[1]),
-                        b[3].max(p[1]),
+                        b[0].min(p[0] - c[0]),
+                        b[1].max(p[0] + c[0]),
+                        b[2].min(p[1] - c[1]),
+                        b[3].max(p[1] + c[1]),
                     ];
                 }
                 b
@@ -250,6 +298,11 @@ pub struct Samples {
     ts: Vec<f32>,
     /// Per pixel and time stratum: which of the pixel's samples has it.
     by_time: Vec<u32>,
+    /// Per sample, with depth of field: its point on the unit lens disk.
+    lens: Vec<[f32; 2]>,
+    /// Per pixel and lens stratum: which of the pixel's samples has it.
+    by_lens: Vec<u32>,
+    lens_cells: Vec<[f32; 4]>,
     /// Real (unpadded) strata per pixel, and the shutter.
     real: usize,
     shutter: (f32, f32),
@@ -281,6 +334,9 @@ impl Samples {
             ys: Vec::new(),
             ts: Vec::new(),
             by_time: Vec::new(),
+            lens: Vec::new(),
+            by_lens: Vec::new(),
+            lens_cells: Vec::new(),
             real: 1,
             shutter: (0.0, 0.0),
             zs: Vec::new(),
@@ -304,6 +360,9 @@ impl Samples {
         self.ys.clear();
         self.ts.clear();
         self.by_time.clear();
+        self.lens.clear();
+        self.by_lens.clear();
+        self.lens_cells.clone_from(&pattern.lens_cells);
         self.real = (pattern.sx * pattern.sy) as usize;
         self.shutter = pattern.shutter;
         self.transparent.clear();
@@ -313,6 +372,12 @@ impl Samples {
                 for o in &pattern.offsets[t..t + self.per] {
                     self.xs.push(px as f32 + o[0]);
                     self.ys.push(py as f32 + o[1]);
+                }
+                if !pattern.lens.is_empty() {
+                    self.lens.extend_from_slice(&pattern.lens[t..t + self.per]);
+                    let tile = Pattern::tile_index(px, py) * self.real;
+                    self.by_lens
+                        .extend_from_slice(&pattern.by_lens[tile..tile + self.real]);
                 }
                 // Times matter only with an open shutter.
                 if self.shutter.1 > self.shutter.0 {
@@ -443,7 +508,8 @@ impl Samples {
     /// so that the cost does not grow with the length of the path; within
     /// a slice, samples are tested one at a time (only moving grids pay).
     fn moving_quad(&mut self, g: &ShadedGrid, ids: [usize; 4], opaque: bool) {
-        let Some(motion) = g.motion else { return };
+        let fraction = |t: f32| g.motion.map_or(0.0, |m| m.fraction(t));
+        let (t0, t1) = g.motion.map_or((0.0, 1.0), |m| (m.t0, m.t1));
         let (p, q) = (ids.map(|k| g.raster[k]), ids.map(|k| g.raster_close[k]));
         let at = |k: usize, f: f32| -> [f32; 3] {
             std::array::from_fn(|c| p[k][c] + f * (q[k][c] - p[k][c]))
@@ -455,10 +521,18 @@ impl Samples {
         let travel = (0..4)
             .map(|k| (q[k][0] - p[k][0]).abs().max((q[k][1] - p[k][1]).abs()))
             .fold(0.0f32, f32::max);
-        // The whole path against this rectangle first.
+        // The whole path (and blur) against this rectangle first.
+        let blur = p
+            .iter()
+            .chain(q.iter())
+            .map(|v| coc(g.lens, v[2]))
+            .fold([0.0f32; 2], |a, c| [a[0].max(c[0]), a[1].max(c[1])]);
         let path = || p.iter().chain(q.iter());
-        let (bx0, by0) = (self.x0 as f32, self.y0 as f32);
-        let (bx1, by1) = ((self.x0 + self.w) as f32, (self.y0 + self.h) as f32);
+        let (bx0, by0) = (self.x0 as f32 - blur[0], self.y0 as f32 - blur[1]);
+        let (bx1, by1) = (
+            (self.x0 + self.w) as f32 + blur[0],
+            (self.y0 + self.h) as f32 + blur[1],
+        );
         if path().all(|v| v[0] < bx0)
             || path().all(|v| v[0] > bx1)
             || path().all(|v| v[1] < by0)
@@ -469,59 +543,102 @@ impl Samples {
         let slices = ((travel / size).ceil() as usize).clamp(1, 256);
         let corners = [[ids[0], ids[1], ids[3]], [ids[0], ids[3], ids[2]]];
         let flat = (!g.smooth).then_some(ids[0]);
+        // With depth of field, the lens is cut into its strata: for each,
+        // the corners move over a small part of their circle of confusion,
+        // and each pixel has one sample there. Without, one cell that
+        // moves nothing, and the time strata of the slice.
+        let dof = g.lens.is_some() && !self.by_lens.is_empty();
+        // Taken out for the loop (hits write to the samples).
+        let taken = if dof {
+            std::mem::take(&mut self.lens_cells)
+        } else {
+            Vec::new()
+        };
+        let one = [[0.0f32; 4]];
+        let cells: &[[f32; 4]] = if dof { &taken } else { &one };
+        let [kx, ky, inv] = g.lens.unwrap_or([0.0; 3]);
         for k in 0..slices {
             let (f0, f1) = (k as f32 / slices as f32, (k + 1) as f32 / slices as f32);
             let ends = [f0, f1].map(|f| [0, 1, 2, 3].map(|c| at(c, f)));
-            let all = || ends.iter().flatten();
-            let xmin = all().fold(f32::INFINITY, |a, v| a.min(v[0]));
-            let xmax = all().fold(f32::NEG_INFINITY, |a, v| a.max(v[0]));
-            let ymin = all().fold(f32::INFINITY, |a, v| a.min(v[1]));
-            let ymax = all().fold(f32::NEG_INFINITY, |a, v| a.max(v[1]));
-            let px0 = floor_i(xmin).max(self.x0);
-            let px1 = floor_i(xmax).min(self.x0 + self.w - 1);
-            let py0 = floor_i(ymin).max(self.y0);
-            let py1 = floor_i(ymax).min(self.y0 + self.h - 1);
-            if px0 > px1 || py0 > py1 {
-                continue;
-            }
             // The time strata that can fall in this slice (the first and
             // last slices also take the times before and after the motion).
             let (lo, hi) = self.strata_between(
                 if k == 0 {
                     f32::NEG_INFINITY
                 } else {
-                    motion.t0 + f0 * (motion.t1 - motion.t0)
+                    t0 + f0 * (t1 - t0)
                 },
                 if k + 1 == slices {
                     f32::INFINITY
                 } else {
-                    motion.t0 + f1 * (motion.t1 - motion.t0)
+                    t0 + f1 * (t1 - t0)
                 },
             );
-            for py in py0..=py1 {
-                for px in px0..=px1 {
-                    let base = self.index(px, py);
-                    let pixel = base / self.per * self.real;
-                    for m in lo..=hi {
-                        // A closed shutter: every sample is at its one time.
-                        let (s, f) = match self.by_time.get(pixel + m) {
-                            Some(&k) => {
-                                let s = base + k as usize;
-                                (s, motion.fraction(self.ts[s]))
+            for (li, cell) in cells.iter().enumerate() {
+                // The corners' reach through this lens cell: x moves by
+                // kx·lu·b with lu in [cell[0], cell[1]], b = 1/fd − 1/z.
+                let (mut xmin, mut xmax) = (f32::INFINITY, f32::NEG_INFINITY);
+                let (mut ymin, mut ymax) = (f32::INFINITY, f32::NEG_INFINITY);
+                for v in ends.iter().flatten() {
+                    let b = if dof { inv - 1.0 / v[2].max(1e-6) } else { 0.0 };
+                    let (dx0, dx1) = (kx * b * cell[0], kx * b * cell[1]);
+                    let (dy0, dy1) = (ky * b * cell[2], ky * b * cell[3]);
+                    xmin = xmin.min(v[0] + dx0.min(dx1));
+                    xmax = xmax.max(v[0] + dx0.max(dx1));
+                    ymin = ymin.min(v[1] + dy0.min(dy1));
+                    ymax = ymax.max(v[1] + dy0.max(dy1));
+                }
+                let px0 = floor_i(xmin).max(self.x0);
+                let px1 = floor_i(xmax).min(self.x0 + self.w - 1);
+                let py0 = floor_i(ymin).max(self.y0);
+                let py1 = floor_i(ymax).min(self.y0 + self.h - 1);
+                if px0 > px1 || py0 > py1 {
+                    continue;
+                }
+                for py in py0..=py1 {
+                    for px in px0..=px1 {
+                        let base = self.index(px, py);
+                        let pixel = base / self.per * self.real;
+                        let (from, to) = if dof { (li, li) } else { (lo, hi) };
+                        for m in from..=to {
+                            let s = if dof {
+                                base + self.by_lens[pixel + m] as usize
+                            } else {
+                                // A closed shutter: strata are samples.
+                                self.by_time
+                                    .get(pixel + m)
+                                    .map_or(base + m, |&k| base + k as usize)
+                            };
+                            let f = self
+                                .ts
+                                .get(s)
+                                .map_or(fraction(self.shutter.0), |&t| fraction(t));
+                            if ((f * slices as f32) as usize).min(slices - 1) != k {
+                                continue;
                             }
-                            None => (base + m, motion.fraction(self.shutter.0)),
-                        };
-                        if ((f * slices as f32) as usize).min(slices - 1) != k {
-                            continue;
+                            // Where the corner is at this sample's time,
+                            // seen through this sample's point of the lens.
+                            let lens = self.lens.get(s).copied().unwrap_or([0.0; 2]);
+                            let seen = |c: usize| -> [f32; 3] {
+                                let v = at(c, f);
+                                if !dof {
+                                    return v;
+                                }
+                                let b = inv - 1.0 / v[2].max(1e-6);
+                                [v[0] + kx * lens[0] * b, v[1] + ky * lens[1] * b, v[2]]
+                            };
+                            let tris = [
+                                Edges::new(seen(0), seen(1), seen(3)),
+                                Edges::new(seen(0), seen(3), seen(2)),
+                            ];
+                            self.hit(g, s, &tris, &corners, flat, opaque);
                         }
-                        let tris = [
-                            Edges::new(at(0, f), at(1, f), at(3, f)),
-                            Edges::new(at(0, f), at(3, f), at(2, f)),
-                        ];
-                        self.hit(g, s, &tris, &corners, flat, opaque);
                     }
                 }
             }
+        }
+        if dof {
+            self.lens_cells = taken;
         }
     }
 
@@ -737,6 +854,60 @@ impl Samples {
     }
 }
 
+/// The raster spread (x, y) of a point at depth `z` over the lens: what
+/// a lens point on the rim moves it by (0 without depth of field).
+#[inline]
+fn coc(lens: Option<[f32; 3]>, z: f32) -> [f32; 2] {
+    match lens {
+        Some([kx, ky, inv]) => {
+            let b = (inv - 1.0 / z.max(1e-6)).abs();
+            [kx * b, ky * b]
+        }
+        None => [0.0; 2],
+    }
+}
+
+/// The bound on the lens disk of stratum (i, j) of an sx × sy grid under
+/// [`concentric_disk`]: its image's extremes over a fine sampling of the
+/// cell, padded for what falls between.
+fn lens_cell(i: u32, j: u32, sx: u32, sy: u32) -> [f32; 4] {
+    let mut b = [
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+        f32::INFINITY,
+        f32::NEG_INFINITY,
+    ];
+    const N: u32 = 8;
+    for a in 0..=N {
+        for c in 0..=N {
+            let u = (i as f32 + a as f32 / N as f32) / sx as f32;
+            let v = (j as f32 + c as f32 / N as f32) / sy as f32;
+            let [x, y] = concentric_disk(u, v);
+            b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
+        }
+    }
+    let pad = 0.02;
+    [b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad]
+}
+
+/// Maps the unit square onto the unit disk keeping strata compact
+/// (Shirley and Chiu's concentric mapping).
+fn concentric_disk(u: f32, v: f32) -> [f32; 2] {
+    let (a, b) = (2.0 * u - 1.0, 2.0 * v - 1.0);
+    if a == 0.0 && b == 0.0 {
+        return [0.0, 0.0];
+    }
+    let (r, phi) = if a.abs() > b.abs() {
+        (a, std::f32::consts::FRAC_PI_4 * (b / a))
+    } else {
+        (
+            b,
+            std::f32::consts::FRAC_PI_2 - std::f32::consts::FRAC_PI_4 * (a / b),
+        )
+    };
+    [r * phi.cos(), r * phi.sin()]
+}
+
 /// Four floats from `v[k..k + 4]`.
 #[inline(always)]
 fn load4(v: &[f32], k: usize) -> F4 {
@@ -879,7 +1050,7 @@ mod tests {
             xwidth: 2.0,
             ywidth: 2.0,
         };
-        let p = Pattern::new(2, 2, filter, (0.0, 0.0));
+        let p = Pattern::new(2, 2, filter, (0.0, 0.0), false);
         assert!(!p.weights.is_empty());
         assert_eq!(p.per, 4);
         let mut s = Samples::new();

@@ -62,6 +62,8 @@ pub struct Options {
     pub far: f32,
     /// `Shutter open close`: the times the pixel samples spread over.
     pub shutter: (f32, f32),
+    /// `DepthOfField fstop focallength focaldistance` (`None`: a pinhole).
+    pub dof: Option<(f32, f32, f32)>,
     pub samples: (u32, u32),
     pub filter: FilterKind,
     pub filter_width: (f32, f32),
@@ -91,6 +93,7 @@ impl Default for Options {
             near: f32::EPSILON,
             far: f32::MAX,
             shutter: (0.0, 0.0),
+            dof: None,
             samples: (2, 2),
             filter: FilterKind::Gaussian,
             filter_width: (2.0, 2.0),

@@ -76,7 +76,7 @@ pub fn render(
         ywidth: o.filter_width.1.max(0.5),
     };
     let (sx, sy) = o.samples;
-    let pattern = Pattern::new(sx, sy, filter, o.shutter);
+    let pattern = Pattern::new(sx, sy, filter, o.shutter, camera.lens.is_some());
     let (rx, ry) = pattern.radius();
     let window = [
         (x0 - rx - 1) as f32,

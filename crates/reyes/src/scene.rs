@@ -549,6 +549,11 @@ impl<'l> State<'l> {
                     last: None,
                 });
             }
+            "DepthOfField" => {
+                self.options.dof = (n.len() >= 3
+                    && n[..3].iter().all(|v| v.is_finite() && *v > 0.0))
+                .then(|| (n[0], n[1], n[2]));
+            }
             "Shutter" if n.len() >= 2 && n[0].is_finite() && n[1].is_finite() => {
                 self.options.shutter = (n[0].min(n[1]), n[0].max(n[1]));
             }

@@ -21,6 +21,9 @@ pub struct ShadedGrid {
     /// primitive's motion (empty for a still one), and the motion's times.
     pub raster_close: Vec<[f32; 3]>,
     pub motion: Option<crate::prim::Motion>,
+    /// Depth of field: the camera's lens (see `Camera::lens`); such a grid
+    /// is sampled like a moving one (its `raster_close` is filled).
+    pub lens: Option<[f32; 3]>,
     pub color: Vec<[f32; 3]>,
     pub opacity: Vec<[f32; 3]>,
     /// Whether each point faces the camera (Ng towards the eye).
@@ -119,12 +122,16 @@ pub fn shade(
         };
         front.push(ng.dot(eye) <= 0.0);
     }
+    if camera.lens.is_some() && raster_close.is_empty() {
+        raster_close = raster.clone();
+    }
     ShadedGrid {
         nu,
         nv,
         raster,
         raster_close,
         motion: delta.and(prim.motion),
+        lens: camera.lens,
         color,
         opacity,
         front,

@@ -168,7 +168,20 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
         };
     }
     // Curvature between samples and displacement can reach past the samples.
-    let pad = 0.1 * ((b[2] - b[0]).max(b[3] - b[1])) + displacement_pixels(db, &pts, camera);
+    // Out of focus, points spread over their circle of confusion.
+    let blur = if camera.lens.is_some() {
+        pts.iter()
+            .flatten()
+            .map(|q| {
+                let c = camera.circle_of_confusion(q.z());
+                c[0].max(c[1])
+            })
+            .fold(0.0f32, f32::max)
+            * 1.25
+    } else {
+        0.0
+    };
+    let pad = 0.1 * ((b[2] - b[0]).max(b[3] - b[1])) + displacement_pixels(db, &pts, camera) + blur;
     b = [b[0] - pad, b[1] - pad, b[2] + pad, b[3] + pad];
     if b[2] < window[0] || b[0] > window[2] || b[3] < window[1] || b[1] > window[3] {
         return Verdict::Cull;
@@ -202,7 +215,7 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
     if !grow_by_motion(p, camera, params, &mut b) {
         return Verdict::Cull;
     }
-    let pad = displacement_pixels(db, &pts, camera) + 1.0;
+    let pad = displacement_pixels(db, &pts, camera) + 1.0 + blur;
     b = [b[0] - pad, b[1] - pad, b[2] + pad, b[3] + pad];
     if b[2] < window[0] || b[0] > window[2] || b[3] < window[1] || b[1] > window[3] {
         return Verdict::Cull;

@@ -709,6 +709,7 @@ fn attribute_request() -> BoxedStrategy<String> {
         Just("SolidEnd".to_string()),
         args(1).prop_map(|a| format!("Matte {a}")),
         args(2).prop_map(|a| format!("Shutter {a}")),
+        args(3).prop_map(|a| format!("DepthOfField {a}")),
     ]
     .boxed()
 }

@@ -844,6 +844,67 @@ WorldEnd
     }
 }
 
+/// Depth of field: the vertical edge of a white square 4 units deep,
+/// focused at 8, is seen through each point (lu, lv) of the lens moved by
+/// C·lu pixels, with C = lens radius × (raster size of a unit of x/z) ×
+/// |1/8 − 1/4|; a pixel's coverage is then the part of the unit disk
+/// beyond (x − edge)/C. Focused at 4 the edge is sharp again.
+#[test]
+fn depth_of_field_blurs_what_is_out_of_focus() {
+    let dir = scratch("dof");
+    // Raster size of a unit of x/z: 1/tan(20°) · 64 / 2.
+    let k = 32.0 / 20f64.to_radians().tan();
+    let (fstop, focal) = (0.6868f64, 1.0f64);
+    let radius = focal / (2.0 * fstop);
+    let scene = |distance: f64| {
+        format!(
+            r#"Format 64 64 1
+Projection "perspective" "fov" 40
+ScreenWindow -1 1 -1 1
+DepthOfField {fstop} {focal} {distance}
+PixelSamples 8 8
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+WorldBegin
+Surface "constant"
+Polygon "P" [-5 5 4  0 5 4  0 -5 4  -5 -5 4]
+WorldEnd
+"#
+        )
+    };
+    // The part of the unit disk where u > a.
+    let beyond = |a: f64| {
+        let a = a.clamp(-1.0, 1.0);
+        (a.acos() - a * (1.0 - a * a).sqrt()) / std::f64::consts::PI
+    };
+    for (distance, blurred) in [(8.0, true), (4.0, false)] {
+        let img = render_one(&dir, &scene(distance), "dof.exr");
+        let c = radius * k * (1.0 / distance - 0.25f64).abs();
+        assert!(!blurred || c > 7.0, "a blur of {c} pixels");
+        // Each pixel within the noise of 64 lens samples, and each column's
+        // mean over 48 rows (the scene does not change along y) closely.
+        let mut bad = Mismatches::default();
+        for px in 0..64 {
+            let x = px as f64 + 0.5 - 32.0;
+            let want = if blurred {
+                beyond(x / c)
+            } else if x < 0.0 {
+                1.0
+            } else {
+                0.0
+            };
+            let mut sum = 0.0;
+            for py in 8..56 {
+                let v = pixel(&img, px, py)[0];
+                bad.check("coverage", px, py, v, want, 0.12);
+                sum += v as f64;
+            }
+            bad.check("column mean", px, 0, (sum / 48.0) as f32, want, 0.025);
+        }
+        bad.assert_none(&format!("depth of field, focused at {distance}"));
+    }
+}
+
 // ---------------------------------------------------------------------------
 // 4. Texture maps
 
