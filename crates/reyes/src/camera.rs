@@ -15,10 +15,35 @@ pub struct Camera {
     pub near: f32,
     pub far: f32,
     pub perspective: bool,
-    /// Depth of field: (kx, ky, 1/focaldistance). A camera point at depth z
-    /// seen through lens point (lu, lv) of the unit disk is moved in raster
-    /// space by (kx·lu, ky·lv)·(1/focaldistance − 1/z).
-    pub lens: Option<[f32; 3]>,
+    /// Depth of field (`None`: a pinhole).
+    pub lens: Option<Lens>,
+}
+
+/// A thin lens: a camera point at depth z seen through lens point (lu, lv)
+/// of the unit disk moves in raster space by `spread(z)` · (lu, lv).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lens {
+    /// The lens radius times the raster size of a unit of x/z (and y/z).
+    pub kx: f32,
+    pub ky: f32,
+    /// 1 / focaldistance.
+    pub inv_focus: f32,
+    /// The most a point may spread, in pixels: the image's longer side
+    /// (more blurs everything over the whole frame anyway, and would make
+    /// every micropolygon reach every pixel).
+    pub cap: f32,
+}
+
+impl Lens {
+    /// (kx, ky)·(1/focaldistance − 1/z), each within ±`cap`.
+    #[inline]
+    pub fn spread(&self, z: f32) -> [f32; 2] {
+        let b = self.inv_focus - 1.0 / z.max(1e-6);
+        [
+            (self.kx * b).clamp(-self.cap, self.cap),
+            (self.ky * b).clamp(-self.cap, self.cap),
+        ]
+    }
 }
 
 impl Camera {
@@ -111,7 +136,12 @@ impl Camera {
             let m = &self.camera_to_raster.0;
             let (kx, ky) = (radius * m[0].abs(), radius * m[5].abs());
             if kx.is_finite() && ky.is_finite() && (kx > 0.0 || ky > 0.0) {
-                self.lens = Some([kx, ky, 1.0 / distance]);
+                self.lens = Some(Lens {
+                    kx,
+                    ky,
+                    inv_focus: 1.0 / distance,
+                    cap: self.xres.max(self.yres) as f32,
+                });
             }
         }
         self
@@ -121,13 +151,7 @@ impl Camera {
     /// the disk's rim.
     #[inline]
     pub fn circle_of_confusion(&self, z: f32) -> [f32; 2] {
-        match self.lens {
-            Some([kx, ky, inv]) => {
-                let b = (inv - 1.0 / z.max(1e-6)).abs();
-                [kx * b, ky * b]
-            }
-            None => [0.0; 2],
-        }
+        self.lens.map_or([0.0; 2], |l| l.spread(z).map(f32::abs))
     }
 
     /// A camera-space point in raster space (x, y) with its camera depth z.

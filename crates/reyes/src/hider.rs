@@ -556,7 +556,7 @@ impl Samples {
         };
         let one = [[0.0f32; 4]];
         let cells: &[[f32; 4]] = if dof { &taken } else { &one };
-        let [kx, ky, inv] = g.lens.unwrap_or([0.0; 3]);
+        let lens_of = |z: f32| g.lens.map_or([0.0; 2], |l| l.spread(z));
         for k in 0..slices {
             let (f0, f1) = (k as f32 / slices as f32, (k + 1) as f32 / slices as f32);
             let ends = [f0, f1].map(|f| [0, 1, 2, 3].map(|c| at(c, f)));
@@ -580,9 +580,9 @@ impl Samples {
                 let (mut xmin, mut xmax) = (f32::INFINITY, f32::NEG_INFINITY);
                 let (mut ymin, mut ymax) = (f32::INFINITY, f32::NEG_INFINITY);
                 for v in ends.iter().flatten() {
-                    let b = if dof { inv - 1.0 / v[2].max(1e-6) } else { 0.0 };
-                    let (dx0, dx1) = (kx * b * cell[0], kx * b * cell[1]);
-                    let (dy0, dy1) = (ky * b * cell[2], ky * b * cell[3]);
+                    let [sx, sy] = lens_of(v[2]);
+                    let (dx0, dx1) = (sx * cell[0], sx * cell[1]);
+                    let (dy0, dy1) = (sy * cell[2], sy * cell[3]);
                     xmin = xmin.min(v[0] + dx0.min(dx1));
                     xmax = xmax.max(v[0] + dx0.max(dx1));
                     ymin = ymin.min(v[1] + dy0.min(dy1));
@@ -624,8 +624,8 @@ impl Samples {
                                 if !dof {
                                     return v;
                                 }
-                                let b = inv - 1.0 / v[2].max(1e-6);
-                                [v[0] + kx * lens[0] * b, v[1] + ky * lens[1] * b, v[2]]
+                                let [sx, sy] = lens_of(v[2]);
+                                [v[0] + sx * lens[0], v[1] + sy * lens[1], v[2]]
                             };
                             let tris = [
                                 Edges::new(seen(0), seen(1), seen(3)),
@@ -857,14 +857,8 @@ impl Samples {
 /// The raster spread (x, y) of a point at depth `z` over the lens: what
 /// a lens point on the rim moves it by (0 without depth of field).
 #[inline]
-fn coc(lens: Option<[f32; 3]>, z: f32) -> [f32; 2] {
-    match lens {
-        Some([kx, ky, inv]) => {
-            let b = (inv - 1.0 / z.max(1e-6)).abs();
-            [kx * b, ky * b]
-        }
-        None => [0.0; 2],
-    }
+fn coc(lens: Option<crate::camera::Lens>, z: f32) -> [f32; 2] {
+    lens.map_or([0.0; 2], |l| l.spread(z).map(f32::abs))
 }
 
 /// The bound on the lens disk of stratum (i, j) of an sx × sy grid under

@@ -23,7 +23,7 @@ pub struct ShadedGrid {
     pub motion: Option<crate::prim::Motion>,
     /// Depth of field: the camera's lens (see `Camera::lens`); such a grid
     /// is sampled like a moving one (its `raster_close` is filled).
-    pub lens: Option<[f32; 3]>,
+    pub lens: Option<crate::camera::Lens>,
     pub color: Vec<[f32; 3]>,
     pub opacity: Vec<[f32; 3]>,
     /// Whether each point faces the camera (Ng towards the eye).

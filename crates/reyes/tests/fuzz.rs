@@ -1044,3 +1044,19 @@ fn a_huge_depth_frame_is_scaled_down() {
     let f = &report.frames[0];
     assert!(f.width <= 8 && f.height <= 8, "{}x{}", f.width, f.height);
 }
+
+/// A lens tens of units wide blurs everything over the whole frame: the
+/// spread is capped at the image's size, so that it costs what a frame
+/// of full-frame blur costs, not every micropolygon against every pixel.
+#[test]
+fn a_huge_lens_is_bounded() {
+    let start = Instant::now();
+    render(
+        "Format 8 8 1\nProjection \"perspective\" \"fov\" 50\nDepthOfField 0.57 45 1.13\n\
+         Translate 0 0 4\nWorldBegin\nConcatTransform 2 3 1 0 5 100000 -0.47 0 0.9 5 2.46 0 -2.08 7 7 1\n\
+         NuPatch 3 3 [0 0 0 1 1 1] 0 1 3 3 [0 0 0 1 1 1] 0 1 \"P\" [0.6 0.4 -0.4 -0.4 1.5 -0.8 1 -1 0.9 -1.4 -0.6 -1.4 1.3 -1.2 -0.9 -1 -1.1 -0.2 0.3 0.2 0.1 0.5 0.5 0.5 -0.5 0.2 0.4]\n\
+         WorldEnd\n",
+    )
+    .expect("renders");
+    assert!(start.elapsed() < Duration::from_secs(10));
+}
