@@ -86,6 +86,8 @@ pub fn render(
     ];
 
     // Split, in parallel over the primitives.
+    let frame_budget =
+        AtomicUsize::new(4 * split::split_budget(camera, 1.0).max(pieces.len().saturating_mul(64)));
     let diceables: Vec<Diceable> = {
         use rayon::prelude::*;
         let pool = rayon::ThreadPoolBuilder::new()
@@ -96,7 +98,7 @@ pub fn render(
                 .into_par_iter()
                 .flat_map_iter(|p| {
                     let mut out = Vec::new();
-                    if !split::split(p, camera, window, &mut out) {
+                    if !split::split(p, camera, window, &frame_budget, &mut out) {
                         stats.split_limit.fetch_add(1, Ordering::Relaxed);
                     }
                     out

@@ -5,6 +5,7 @@
 use crate::camera::Camera;
 use crate::prim::Piece;
 use ribtools_math::Vec3;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The most micropolygons in one grid.
 pub const MAX_GRID: usize = 1024;
@@ -35,14 +36,42 @@ pub fn split_budget(camera: &Camera, shading_rate: f32) -> usize {
 /// Splits `piece` into diceable pieces overlapping the raster window
 /// `window` (x0, y0, x1, y1). Returns false if it gave up after
 /// [`split_budget`] pieces (what was not diced yet is dropped).
-pub fn split(piece: Piece, camera: &Camera, window: [f32; 4], out: &mut Vec<Diceable>) -> bool {
+///
+/// `frame` counts down what the whole frame may still examine (four
+/// primitives' budgets): a mesh of many degenerate pieces stops too.
+pub fn split(
+    piece: Piece,
+    camera: &Camera,
+    window: [f32; 4],
+    frame: &AtomicUsize,
+    out: &mut Vec<Diceable>,
+) -> bool {
+    if frame.load(Ordering::Relaxed) == 0 {
+        return false;
+    }
     let budget = split_budget(camera, piece.prim.attrs.shading_rate);
+    let examined = split_within(piece, camera, window, budget, out);
+    // What this primitive used comes off the frame's budget.
+    let _ = frame.fetch_update(Ordering::Relaxed, Ordering::Relaxed, |left| {
+        Some(left.saturating_sub(examined.unwrap_or(budget)))
+    });
+    examined.is_some()
+}
+
+/// Splits until done (`Some(pieces examined)`) or `budget` is spent (`None`).
+fn split_within(
+    piece: Piece,
+    camera: &Camera,
+    window: [f32; 4],
+    budget: usize,
+    out: &mut Vec<Diceable>,
+) -> Option<usize> {
     let mut stack = vec![(piece, 0u32)];
     let mut examined = 0usize;
     while let Some((p, depth)) = stack.pop() {
         examined += 1;
         if examined > budget {
-            return false;
+            return None;
         }
         match examine(&p, camera, window, depth) {
             Verdict::Cull => {}
@@ -59,7 +88,7 @@ pub fn split(piece: Piece, camera: &Camera, window: [f32; 4], out: &mut Vec<Dice
             }),
         }
     }
-    true
+    Some(examined)
 }
 
 enum Verdict {
@@ -193,14 +222,12 @@ fn examine(p: &Piece, camera: &Camera, window: [f32; 4], depth: u32) -> Verdict 
         return Verdict::Split(nu >= nv);
     }
     // A piece still too big after MAX_DEPTH splits is degenerate (a
-    // near-singular projection, or a window of almost no size): it is
-    // diced coarsely, so that such input cannot cost millions of
-    // micropolygons per piece.
-    let side = if nu.saturating_mul(nv) > MAX_GRID {
-        8
-    } else {
-        MAX_SIDE
-    };
+    // near-singular projection, or a window of almost no size): dropped,
+    // so that such input cannot cost millions of micropolygons.
+    if nu.saturating_mul(nv) > MAX_GRID {
+        return Verdict::Cull;
+    }
+    let side = MAX_SIDE;
     let (nu, nv) = (nu.min(side), nv.min(side));
     // The exact bound of the grid's points, padded by the displacement bound.
     let mut all = Vec::with_capacity((nu + 1) * (nv + 1));
