@@ -127,23 +127,7 @@ fn check_errors(path: &Path, text: &str, spec: &Spec) -> Result<(), String> {
             format!("{}:{}: {}", lc.line, lc.col, e.kind)
         })
         .collect();
-    for want in &spec.errors {
-        if !got.iter().any(|g| g == want) {
-            return Err(format!(
-                "missing error `{want}`; got:\n  {}",
-                got.join("\n  ")
-            ));
-        }
-    }
-    if got.len() != spec.errors.len() {
-        return Err(format!(
-            "expected {} error(s), got {}:\n  {}",
-            spec.errors.len(),
-            got.len(),
-            got.join("\n  ")
-        ));
-    }
-    Ok(())
+    compare_errors(&got, &spec.errors)
 }
 
 /// `error: LINE:COL: MESSAGE` lines against the compiler's diagnostics.
@@ -166,7 +150,12 @@ fn check_rsl_errors(path: &Path, text: &str, spec: &Spec) -> Result<(), String> 
             }
         })
         .collect();
-    for want in &spec.errors {
+    compare_errors(&got, &spec.errors)
+}
+
+/// Every expected `LINE:COL: MESSAGE` is among `got`, and nothing else is.
+fn compare_errors(got: &[String], expected: &[String]) -> Result<(), String> {
+    for want in expected {
         if !got.iter().any(|g| g == want) {
             return Err(format!(
                 "missing error `{want}`; got:\n  {}",
@@ -174,10 +163,10 @@ fn check_rsl_errors(path: &Path, text: &str, spec: &Spec) -> Result<(), String> 
             ));
         }
     }
-    if got.len() != spec.errors.len() {
+    if got.len() != expected.len() {
         return Err(format!(
             "expected {} error(s), got {}:\n  {}",
-            spec.errors.len(),
+            expected.len(),
             got.len(),
             got.join("\n  ")
         ));

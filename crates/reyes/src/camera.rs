@@ -44,6 +44,13 @@ impl Lens {
             (self.ky * b).clamp(-self.cap, self.cap),
         ]
     }
+
+    /// How far (raster x, y) a point at depth `z` moves for a lens point on
+    /// the disk's rim, for a lens or none.
+    #[inline]
+    pub fn reach(lens: Option<Lens>, z: f32) -> [f32; 2] {
+        lens.map_or([0.0; 2], |l| l.spread(z).map(f32::abs))
+    }
 }
 
 impl Camera {
@@ -151,7 +158,7 @@ impl Camera {
     /// the disk's rim.
     #[inline]
     pub fn circle_of_confusion(&self, z: f32) -> [f32; 2] {
-        self.lens.map_or([0.0; 2], |l| l.spread(z).map(f32::abs))
+        Lens::reach(self.lens, z)
     }
 
     /// A camera-space point in raster space (x, y) with its camera depth z.

@@ -8,6 +8,7 @@
 //! samples, and the filter weights of every sample for each pixel it
 //! reaches are computed once per frame ([`Pattern`]).
 
+use crate::camera::Lens;
 use crate::filter::Filter;
 use crate::shade::ShadedGrid;
 use wide::f32x4 as F4;
@@ -255,7 +256,7 @@ impl SampledGrid {
                 ];
                 let close = grid.raster_close.get(j * nu..(j + 1) * nu).unwrap_or(&[]);
                 for p in grid.raster[j * nu..(j + 1) * nu].iter().chain(close) {
-                    let c = coc(grid.lens, p[2]);
+                    let c = Lens::reach(grid.lens, p[2]);
                     b = [
                         b[0].min(p[0] - c[0]),
                         b[1].max(p[0] + c[0]),
@@ -365,6 +366,7 @@ impl Samples {
         self.lens_cells.clone_from(&pattern.lens_cells);
         self.real = (pattern.sx * pattern.sy) as usize;
         self.shutter = pattern.shutter;
+        let timed = self.shutter.1 > self.shutter.0;
         self.transparent.clear();
         for py in y0..y0 + h {
             for px in x0..x0 + w {
@@ -380,7 +382,7 @@ impl Samples {
                         .extend_from_slice(&pattern.by_lens[tile..tile + self.real]);
                 }
                 // Times matter only with an open shutter.
-                if self.shutter.1 > self.shutter.0 {
+                if timed {
                     self.ts.extend_from_slice(&pattern.times[t..t + self.per]);
                     let tile = Pattern::tile_index(px, py) * self.real;
                     self.by_time
@@ -525,7 +527,7 @@ impl Samples {
         let blur = p
             .iter()
             .chain(q.iter())
-            .map(|v| coc(g.lens, v[2]))
+            .map(|v| Lens::reach(g.lens, v[2]))
             .fold([0.0f32; 2], |a, c| [a[0].max(c[0]), a[1].max(c[1])]);
         let path = || p.iter().chain(q.iter());
         let (bx0, by0) = (self.x0 as f32 - blur[0], self.y0 as f32 - blur[1]);
@@ -609,10 +611,7 @@ impl Samples {
                                     .get(pixel + m)
                                     .map_or(base + m, |&k| base + k as usize)
                             };
-                            let f = self
-                                .ts
-                                .get(s)
-                                .map_or(fraction(self.shutter.0), |&t| fraction(t));
+                            let f = fraction(self.ts.get(s).copied().unwrap_or(self.shutter.0));
                             if ((f * slices as f32) as usize).min(slices - 1) != k {
                                 continue;
                             }
@@ -654,8 +653,7 @@ impl Samples {
             let u = ((t - s0) / (s1 - s0)).clamp(0.0, 1.0);
             ((u * n as f32) as usize).min(n - 1)
         };
-        let (x, y) = (stratum(a.min(b)), stratum(a.max(b)));
-        (x, y)
+        (stratum(a.min(b)), stratum(a.max(b)))
     }
 
     /// Records the surface at sample `s`, which lies in one of the
@@ -852,13 +850,6 @@ impl Samples {
         self.sums = acc;
         self.weights = computed;
     }
-}
-
-/// The raster spread (x, y) of a point at depth `z` over the lens: what
-/// a lens point on the rim moves it by (0 without depth of field).
-#[inline]
-fn coc(lens: Option<crate::camera::Lens>, z: f32) -> [f32; 2] {
-    lens.map_or([0.0; 2], |l| l.spread(z).map(f32::abs))
 }
 
 /// The bound on the lens disk of stratum (i, j) of an sx × sy grid under

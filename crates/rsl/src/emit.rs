@@ -219,20 +219,23 @@ fn block(out: &mut String, names: &Names, nodes: &[Node], depth: usize) {
             .cloned()
             .unwrap_or_else(|| format!("?{v}"))
     };
+    // One instruction line: `op[.suffix] operand...`.
+    let instruction = |out: &mut String, pad: &str, op: Opcode, suffix: &str, args: &[VarId]| {
+        let _ = write!(out, "{pad}{}", rrasm::ops::info(op).name);
+        if !suffix.is_empty() {
+            let _ = write!(out, ".{suffix}");
+        }
+        for a in args {
+            let _ = write!(out, " {}", name(a));
+        }
+        out.push('\n');
+    };
     for n in nodes {
         match n {
             Node::Op {
                 op, suffix, args, ..
             } => {
-                let info = rrasm::ops::info(*op);
-                let _ = write!(out, "{pad}{}", info.name);
-                if !suffix.is_empty() {
-                    let _ = write!(out, ".{suffix}");
-                }
-                for a in args {
-                    let _ = write!(out, " {}", name(a));
-                }
-                out.push('\n');
+                instruction(out, &pad, *op, suffix, args);
             }
             Node::If {
                 cond, then, other, ..
@@ -283,15 +286,7 @@ fn block(out: &mut String, names: &Names, nodes: &[Node], depth: usize) {
                 body,
                 ..
             } => {
-                let info = rrasm::ops::info(*op);
-                let _ = write!(out, "{pad}{}", info.name);
-                if !suffix.is_empty() {
-                    let _ = write!(out, ".{suffix}");
-                }
-                for a in args {
-                    let _ = write!(out, " {}", name(a));
-                }
-                out.push('\n');
+                instruction(out, &pad, *op, suffix, args);
                 block(out, names, body, depth + 1);
                 let _ = writeln!(out, "{pad}funcopend");
             }

@@ -66,7 +66,7 @@ pub fn compile(
 ) -> Result<Compiled, Failure> {
     let id = map.add(name, source);
     let path = Path::new(name);
-    run(
+    compile_with(
         map,
         id,
         Some(path).filter(|p| p.parent().is_some()),
@@ -94,21 +94,11 @@ pub fn compile_file(
         }
     };
     let id = map.add(path.display().to_string(), text);
-    run(map, id, Some(path), options, &pp::FsLoader)
+    compile_with(map, id, Some(path), options, &pp::FsLoader)
 }
 
 /// Compiles with a custom file loader (for includes from memory).
 pub fn compile_with(
-    map: &mut SourceMap,
-    root: FileId,
-    path: Option<&Path>,
-    options: &Options,
-    loader: &dyn pp::FileLoader,
-) -> Result<Compiled, Failure> {
-    run(map, root, path, options, loader)
-}
-
-fn run(
     map: &mut SourceMap,
     root: FileId,
     path: Option<&Path>,
